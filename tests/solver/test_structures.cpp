@@ -175,5 +175,37 @@ TEST(RotationalMassScaling, StopsWhereTheLateralModeSetsAShortElementsStep) {
   EXPECT_GT(sim.added_inertia(), 0.0);
 }
 
+TEST(CompactedSuperBeam, TheStepFollowsItsChordAsItIsCrushedShort) {
+  // A 200 mm SuperBeam of the bumper section (60 x 100 x 2.0 mm) crushed at 10 m/s to 30 mm, its
+  // ends free across. With its rotations held by their (scaled) inertia, its lateral mode is two
+  // half masses m = 7.85e-6 x 640 x 200 / 2 = 0.5024 kg on the chord stiffness k = 12 EI /
+  // (L0 L^2) (chord rotation (w2 - w1) / L against end moments built on L0): w^2 = 2 k / m,
+  // EI = 210 x 933,333 kN mm^2. At the start (L = L0) 2 / w = 0.0413 ms; crushed to L it falls
+  // as L / L0, and a step kept from the start would be far above it (the front rails of
+  // examples/frontal-crash went unstable that way at 44 ms). The step must stay within
+  // dt_scale x 2 / w at the current chord, and not far below it.
+  const model::Model m = testing::model_from(
+      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+      "sections: {bumper: {shape: rectangle, width: 60, height: 100, thickness: 2.0, material: "
+      "steel}}\n"
+      "nodes: {1: [0, 0, 0], 2: [200, 0, 0]}\n"
+      "elements: [{type: superbeam, nodes: [1, 2], section: bumper, orientation: [0, 0, 1]}]\n"
+      "prescribed: [{nodes: [1], velocity: [0, ~, ~]}, {nodes: [2], velocity: [-10 m/s, ~, ~]}]\n"
+      "control: {end_time: 20 ms, rotational_mass_scaling: true}\n",
+      "crushed_short");
+  Simulation sim(m);
+  const double dt0 = sim.dt();
+  const double EI = 210 * 933333.3, mass = 7.85e-6 * 640 * 200 / 2;
+  auto stable = [&](double L) { return 2 / std::sqrt(2 * 12 * EI / (200 * L * L * mass)); };
+  while (sim.time() < 17 - 1e-9) sim.step();
+  const Vec3 a = Vec3(0, 0, 0) + sim.displacement(std::size_t(sim.node_index(1)));
+  const Vec3 b = Vec3(200, 0, 0) + sim.displacement(std::size_t(sim.node_index(2)));
+  const double L = (b - a).norm();
+  EXPECT_NEAR(L, 30, 1.0);
+  EXPECT_GT(dt0, stable(L));  // the first step would not do
+  EXPECT_LE(sim.dt(), 0.9 * stable(L) * (1 + 1e-9));
+  EXPECT_GE(sim.dt(), 0.9 * 0.85 * stable(L));
+}
+
 }  // namespace
 }  // namespace macrocrash

@@ -171,6 +171,16 @@ class CorotationalGroup : public solver::ElementGroup {
       dt = std::min(dt, elements::stable_dt(props[i], length0[i]));
     return dt;
   }
+  double shortest_length_ratio(const solver::NodeStore& nodes) const override {
+    double ratio = 1;
+    for (std::size_t i = 0; i < size(); ++i) {
+      const solver::Interface &a = interfaces[2 * i], &b = interfaces[2 * i + 1];
+      const solver::Vec3 chord = nodes.x[b.node] + nodes.R[b.node] * b.offset - nodes.x[a.node] -
+                                 nodes.R[a.node] * a.offset;
+      ratio = std::min(ratio, chord.norm() / length0[i]);
+    }
+    return ratio;
+  }
   void stiffness(const solver::NodeStore& nodes, std::size_t i, solver::Mat12& K,
                  solver::Mat12& C) const override {
     K = beam_node_stiffness(nodes, interfaces[2 * i], interfaces[2 * i + 1], props[i], length0[i]);

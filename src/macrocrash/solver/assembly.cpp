@@ -805,42 +805,19 @@ void Simulation::assemble(const model::Model& m) {
   gravity_ = m.gravity;
   damping_ = m.control.damping;
 
-  // Time step: the stable step of what each node carries, and no longer than the elements'
-  // own wave transit, times the safety factor.
-  double dt = stable_step();
-  for (const auto& g : groups_)
-    if (g->wave_step() < dt) {
-      dt = g->wave_step();
-      step_limited_by_ = fmt::format("the wave transit of the {} elements", g->type_name());
-    }
-  // Barriers and bodies' skins add their contact stiffness: omega^2 <= (2 / dt)^2 + omega_c^2
-  // (docs/derivations.md §15.4).
-  if (const double wb = std::hypot(barrier_frequency(), skin_frequency()); wb > 0) {
-    const double with_contact = 2 / std::sqrt(std::pow(2 / dt, 2) + wb * wb);
-    if (with_contact < dt * (1 - 1e-12))
-      step_limited_by_ += " with the barriers' and bodies' contact stiffness";
-    dt = with_contact;
-  }
-  dt *= m.control.dt_scale;
-  if (m.control.max_dt && *m.control.max_dt < dt) {
-    dt = *m.control.max_dt;
-    step_limited_by_ = "control.max_dt";
-  }
-  if (!std::isfinite(dt)) {
-    dt = m.control.end_time / 1000;
+  control_ = m.control;
+  const double dt = choose_step();
+  if (!std::isfinite(stable_step_)) {
+    dt_ = m.control.end_time / 1000;
     notes_.push_back(
         "no element limits the time step and control.max_dt is not given: "
         "using end_time/1000");
+  } else {
+    dt_ = dt;
   }
-  if (m.control.min_dt && dt < *m.control.min_dt)
-    throw UnstableRun{
-        fmt::format("the stable time step {:.4g} ms is below control.min_dt = "
-                    "{:.4g} ms: the run would be unstable or too long",
-                    dt, *m.control.min_dt)};
-  dt_ = dt;
-  for (const auto& g : groups_) g->start(nodes_, dt);
+  for (const auto& g : groups_) g->start(nodes_, dt_);
   penalty_.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) penalty_[i] = kPenaltyFactor * contact_mass_[i] / (dt * dt);
+  for (std::size_t i = 0; i < n; ++i) penalty_[i] = kPenaltyFactor * contact_mass_[i] / (dt_ * dt_);
 
   v_prev_ = nodes_.v;
   w_prev_ = nodes_.w;
@@ -851,8 +828,8 @@ void Simulation::assemble(const model::Model& m) {
   dx_prev_.assign(n, Vec3::Zero());
   dth_prev_.assign(n, Vec3::Zero());
   for (std::size_t i = 0; i < n; ++i) {
-    dx_prev_[i] = 0.5 * dt * nodes_.v[i];
-    dth_prev_[i] = 0.5 * dt * nodes_.w[i];
+    dx_prev_[i] = 0.5 * dt_ * nodes_.v[i];
+    dth_prev_[i] = 0.5 * dt_ * nodes_.w[i];
   }
   reaction_.assign(n, Vec3::Zero());
   reaction_moment_.assign(n, Vec3::Zero());
@@ -876,6 +853,54 @@ void Simulation::assemble(const model::Model& m) {
     initial_energy_ += 0.5 * nodes_.mass[i] * nodes_.v[i].squaredNorm() +
                        0.5 * nodes_.w[i].dot(nodes_.inertia[i].cwiseProduct(nodes_.w[i]));
   }
+}
+
+double Simulation::choose_step() {
+  // The stable step of what each node carries, and no longer than the elements' own wave
+  // transit, times the safety factor.
+  double dt = stable_step();
+  for (const auto& g : groups_)
+    if (g->wave_step() < dt) {
+      dt = g->wave_step();
+      step_limited_by_ = fmt::format("the wave transit of the {} elements", g->type_name());
+    }
+  // Barriers and bodies' skins add their contact stiffness: omega^2 <= (2 / dt)^2 + omega_c^2
+  // (docs/derivations.md §15.4).
+  if (const double wb = std::hypot(barrier_frequency(), skin_frequency()); wb > 0) {
+    const double with_contact = 2 / std::sqrt(std::pow(2 / dt, 2) + wb * wb);
+    if (with_contact < dt * (1 - 1e-12))
+      step_limited_by_ += " with the barriers' and bodies' contact stiffness";
+    dt = with_contact;
+  }
+  dt *= control_.dt_scale;
+  if (control_.max_dt && *control_.max_dt < dt) {
+    dt = *control_.max_dt;
+    step_limited_by_ = "control.max_dt";
+  }
+  stable_step_ = dt;
+  if (control_.min_dt && dt < *control_.min_dt)
+    throw UnstableRun{
+        fmt::format("the stable time step {:.4g} ms is below control.min_dt = "
+                    "{:.4g} ms: the run would be unstable or too long",
+                    dt, *control_.min_dt)};
+  return dt;
+}
+
+void Simulation::follow_shortening() {
+  // A crushed element's chord is shorter than the length its stiffness was built on: the chord
+  // rotation of a given transverse motion, and with it the transverse stiffness, grow as
+  // (L0 / L)^2, so a compacted fold stack of a fifth of its length vibrates five times faster
+  // than at the start. The step follows (docs/derivations.md §6, "The step follows crushed
+  // elements"): recomputed whenever some
+  // element has shortened by another 5 %, and taken 5 % short, so that it stays within the
+  // stable step (proportional to L in that mode) until the next recomputation; it never grows.
+  constexpr double kShortening = 0.95;
+  double ratio = 1;
+  for (const auto& g : groups_) ratio = std::min(ratio, g->shortest_length_ratio(nodes_));
+  if (ratio >= kShortening * length_ratio_at_step_) return;
+  length_ratio_at_step_ = ratio;
+  const double dt = kShortening * choose_step();
+  if (dt < dt_) dt_ = dt;
 }
 
 std::uint8_t Simulation::constrained_dofs(std::size_t i) const {

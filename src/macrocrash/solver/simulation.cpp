@@ -305,6 +305,7 @@ void Simulation::report_non_finite(std::size_t node) const {
 }
 
 void Simulation::compute() {
+  follow_shortening();
   const std::vector<ElementTask>& tasks = tasks_;
   // The elements read the triads as quaternions: one conversion per node, not two per element.
   const std::size_t nq = chunks(nodes_.size(), kNodeChunk);

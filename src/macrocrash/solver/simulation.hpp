@@ -152,6 +152,10 @@ class Simulation {
   std::unique_ptr<elements::JointCoreGroup> joint_cores(
       const model::Model& m, const std::map<int, ElementFrame>& frames) const;
   double stable_step() const;  // before the safety factor; names what sets it
+  // The step from stable_step(), the wave transit, contacts, dt_scale and max_dt.
+  double choose_step();
+  // Shortens the step when elements have been crushed short enough to need it.
+  void follow_shortening();
   std::uint8_t constrained_dofs(std::size_t i) const;  // fixed or prescribed, bit per dof
   void gather_chunk(std::size_t chunk);
   void kick_chunk(std::size_t chunk);
@@ -210,6 +214,9 @@ class Simulation {
   std::vector<long> chunk_bad_node_;
 
   const elements::JointCoreGroup* joint_core_group_ = nullptr;  // in groups_, or none
+  model::Control control_;
+  double stable_step_ = 0;               // the last choose_step()
+  double length_ratio_at_step_ = 1;      // shortest chord / initial length when it was chosen
   mutable std::string step_limited_by_;  // the element whose (K, M) set the stable step
   long rebound_master_ = -1;
   Vec3 rebound_direction_ = Vec3::Zero();
