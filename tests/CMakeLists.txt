@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(macrocrash_tests
   core/test_cfc_filter.cpp
+  core/test_occupant_load.cpp
   core/test_units.cpp
   core/test_svg_plot.cpp
   section/test_superfolding.cpp
@@ -71,3 +72,5 @@ add_test(NAME cli_wall_surface
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/wall_surface.sh $<TARGET_FILE:macrocrash>)
 add_test(NAME cli_barrier_outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/barrier_outputs.sh $<TARGET_FILE:macrocrash>)
+add_test(NAME cli_crash_pulse
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/crash_pulse.sh $<TARGET_FILE:macrocrash>)

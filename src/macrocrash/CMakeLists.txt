@@ -1,5 +1,6 @@
 add_library(macrocrash_lib
   core/cfc_filter.cpp
+  core/occupant_load.cpp
   core/units.cpp
   core/yaml_input.cpp
   material/material.cpp
@@ -26,6 +27,7 @@ add_library(macrocrash_lib
   solver/barrier.cpp
   solver/body_contact.cpp
   output/run_output.cpp
+  output/crash_pulse.cpp
   validation/axial_validation.cpp
   validation/superbeam_runs.cpp
   validation/validation_report.cpp

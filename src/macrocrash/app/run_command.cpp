@@ -137,9 +137,10 @@ int run(const RunArgs& a) {
   info.max_balance_error = history.max_balance_error();
   info.bodies = history.body_extremes();
   info.wall_forces_cfc60 = history.wall_forces_cfc60();
+  info.crash = history.crash_pulse();
   try {
     output::write_files_atomically(
-        {{dir + "/history.csv", history.csv(info.wall_forces_cfc60)},
+        {{dir + "/history.csv", history.csv(info.wall_forces_cfc60, info.crash)},
          {dir + "/summary.json", output::summary(m, *sim, info).dump(2) + "\n"}});
   } catch (const std::runtime_error& e) {
     std::cerr << "macrocrash run: " << e.what() << "\n";

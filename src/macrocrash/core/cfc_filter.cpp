@@ -41,4 +41,25 @@ std::vector<double> cfc_filter(const std::vector<double>& record, double interva
   return out;
 }
 
+std::vector<double> interval_rates(const std::vector<double>& time,
+                                   const std::vector<double>& cumulative) {
+  std::vector<double> rate(time.size(), 0.0);
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    const double dt = time[i] - time[i - 1];
+    rate[i] = dt > 0 ? (cumulative[i] - cumulative[i - 1]) / dt : 0.0;
+  }
+  return rate;
+}
+
+std::vector<double> cfc_filter_rows(const std::vector<double>& time_ms,
+                                    const std::vector<double>& record, double cfc) {
+  const std::size_t n = time_ms.size();
+  if (n < 3) return {};
+  // The rows fall on steps, so their spacing varies by up to a step: the filter runs at the
+  // mean spacing, the interval rates are each interval's own.
+  const double interval_s = (time_ms.back() - time_ms.front()) / double(n - 1) * 1e-3;
+  if (!cfc_sampling_is_enough(interval_s, cfc)) return {};
+  return cfc_filter(record, interval_s, cfc);
+}
+
 }  // namespace macrocrash

@@ -15,4 +15,14 @@ namespace macrocrash {
 std::vector<double> cfc_filter(const std::vector<double>& record, double interval_s, double cfc);
 bool cfc_sampling_is_enough(double interval_s, double cfc);
 
+// For records at a run's history rows (`time` in ms, spaced by up to a step around their mean):
+// the mean rate of a cumulative quantity over each row's interval (its change over the
+// interval's length, 0 at the first row: a wall's mean force from its impulse, a deceleration
+// from a velocity), and a record filtered with class `cfc` at the rows' mean spacing, empty
+// when there are fewer than three rows or they are too far apart for the class.
+std::vector<double> interval_rates(const std::vector<double>& time,
+                                   const std::vector<double>& cumulative);
+std::vector<double> cfc_filter_rows(const std::vector<double>& time_ms,
+                                    const std::vector<double>& record, double cfc);
+
 }  // namespace macrocrash

@@ -213,6 +213,10 @@ struct Output {
   double history_interval = 0;  // 0: every 1/1000 of the end time
   double state_interval = 0;    // 0: 20 states
   std::vector<int> nodes, elements;
+  // What the crash pulse is taken from: a rigid body's name, or "cg", the whole model's centre
+  // of mass (the default).
+  std::string crash_body = "cg";
+  bool crash_body_given = false;
 };
 
 // A joint (issue 11 §1): legs whose ends ride on a core node. Only the rigid core is built: the

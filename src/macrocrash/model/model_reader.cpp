@@ -890,8 +890,20 @@ class ModelReader {
   void read_output() {
     const YAML::Node o = root_["output"];
     if (!o) return;
-    in_.expect_map(o, "output", {"history_interval", "state_interval", "nodes", "elements"});
+    in_.expect_map(o, "output",
+                   {"history_interval", "state_interval", "nodes", "elements", "crash_body"});
     Output& out = model_.output;
+    if (const YAML::Node b = o["crash_body"]) {
+      out.crash_body = in_.string(b, "output.crash_body");
+      out.crash_body_given = true;
+      const auto& bodies = model_.rigid_bodies;
+      if (out.crash_body != "cg" &&
+          std::none_of(bodies.begin(), bodies.end(),
+                       [&](const RigidBody& r) { return r.name == out.crash_body; }))
+        in_.fail(b, "output.crash_body",
+                 "no rigid body is named '" + out.crash_body +
+                     "' (give a rigid body's name, or 'cg' for the whole model's centre of mass)");
+    }
     out.history_interval =
         in_.optional_positive(o, "output", "history_interval", u::kTime, 1e7).value_or(0);
     out.state_interval =

@@ -16,6 +16,7 @@ namespace macrocrash::output {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kCfc60 = 60;  // the class crash tests read forces and pulses through
 
 const char* const kEnergyColumns[] = {"kinetic_J", "internal_J",   "external_work_J",
                                       "wall_J",    "damping_J",    "friction_J",
@@ -60,7 +61,8 @@ PartEnergy part_energy(const PartRefs& p) {
   return e;
 }
 
-HistoryRecorder::HistoryRecorder(const model::Model& m, const solver::Simulation& sim) {
+HistoryRecorder::HistoryRecorder(const model::Model& m, const solver::Simulation& sim)
+    : crash_(m, sim) {
   header_.push_back("time_ms");
   for (const char* c : kEnergyColumns) header_.push_back(c);
   for (int id : m.output.nodes) {
@@ -98,6 +100,7 @@ void HistoryRecorder::observe(const solver::Simulation& sim) {
     const double d = sim.displacement(sim.rigid_body_node(k)).norm();
     if (d > bodies_[k].displacement) bodies_[k] = {d, sim.time()};
   }
+  crash_.observe(sim);
 }
 
 solver::Energies HistoryRecorder::record(const solver::Simulation& sim) {
@@ -136,40 +139,58 @@ solver::Energies HistoryRecorder::record(const solver::Simulation& sim) {
       for (int d = 0; d < 3; ++d) row.push_back((*q)[d]);
   }
   rows_.push_back(std::move(row));
+  crash_.record(sim);
   return e;
 }
 
+std::vector<double> HistoryRecorder::times() const {
+  std::vector<double> t;
+  t.reserve(rows_.size());
+  for (const auto& r : rows_) t.push_back(r[0]);
+  return t;
+}
+
 std::vector<std::vector<double>> HistoryRecorder::wall_forces_cfc60() const {
-  constexpr double kCfc = 60;
-  const std::size_t n = rows_.size();
-  if (n < 3 || wall_names_.empty()) return {};
-  // The rows fall on steps, so their spacing varies by up to a step: the filter runs at the
-  // mean spacing, the mean forces are each interval's own.
-  const double interval_ms = (rows_.back()[0] - rows_.front()[0]) / double(n - 1);
-  if (!cfc_sampling_is_enough(interval_ms * 1e-3, kCfc)) return {};
+  const std::vector<double> t = times();
   std::vector<std::vector<double>> out;
   for (std::size_t w = 0; w < wall_names_.size(); ++w) {
-    std::vector<double> mean(n, 0.0);
-    for (std::size_t i = 1; i < n; ++i) {
-      const double dt = rows_[i][0] - rows_[i - 1][0];
-      // N s / ms = kN
-      mean[i] = dt > 0 ? (wall_impulses_[i][w] - wall_impulses_[i - 1][w]) / dt : 0.0;
-    }
-    out.push_back(cfc_filter(mean, interval_ms * 1e-3, kCfc));
+    std::vector<double> impulse;  // N s; its rate in N s / ms = kN
+    for (const auto& row : wall_impulses_) impulse.push_back(row[w]);
+    std::vector<double> filtered = cfc_filter_rows(t, interval_rates(t, impulse), kCfc60);
+    if (filtered.empty()) return {};
+    out.push_back(std::move(filtered));
   }
   return out;
 }
 
-std::string HistoryRecorder::csv(const std::vector<std::vector<double>>& filtered) const {
+std::optional<CrashPulse> HistoryRecorder::crash_pulse() const {
+  if (!crash_.enabled()) return std::nullopt;
+  return crash_.result();
+}
+
+std::string HistoryRecorder::csv(const std::vector<std::vector<double>>& filtered,
+                                 const std::optional<CrashPulse>& crash) const {
   std::string s;
   for (std::size_t i = 0; i < header_.size(); ++i) s += (i ? "," : "") + header_[i];
   if (!filtered.empty())
     for (const auto& name : wall_names_) s += ",wall_" + name + "_force_cfc60_kN";
+  // The columns after the rows' own: the walls' filtered forces, then the crash pulse.
+  std::vector<const std::vector<double>*> more;
+  for (const auto& f : filtered) more.push_back(&f);
+  if (crash) {
+    s += ",crash_displacement_mm,crash_velocity_m_per_s,crash_deceleration_g";
+    for (const auto* c : {&crash->displacement, &crash->velocity, &crash->deceleration})
+      more.push_back(c);
+    if (!crash->deceleration_cfc60.empty()) {
+      s += ",crash_deceleration_cfc60_g";
+      more.push_back(&crash->deceleration_cfc60);
+    }
+  }
   s += "\n";
   for (std::size_t k = 0; k < rows_.size(); ++k) {
     const auto& r = rows_[k];
     for (std::size_t i = 0; i < r.size(); ++i) s += fmt::format("{}{:.10g}", i ? "," : "", r[i]);
-    for (const auto& f : filtered) s += fmt::format(",{:.10g}", f[k]);
+    for (const auto* f : more) s += fmt::format(",{:.10g}", (*f)[k]);
     s += "\n";
   }
   return s;
@@ -349,6 +370,25 @@ nlohmann::json core_summary(const model::Joint& jt, const solver::Simulation& si
   return out;
 }
 
+// The crash pulse's figures (crash_pulse.hpp); null where a figure does not exist.
+nlohmann::json crash_summary(const CrashPulse& p) {
+  using json = nlohmann::json;
+  auto maybe = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
+  return {{"body", p.body},
+          {"direction", json::array({p.direction.x(), p.direction.y(), p.direction.z()})},
+          {"initial_velocity_m_per_s", p.initial_velocity},
+          {"dynamic_crush_mm", p.dynamic_crush},
+          {"time_of_dynamic_crush_ms", p.time_of_dynamic_crush},
+          {"time_to_zero_velocity_ms", maybe(p.time_to_zero_velocity)},
+          {"rebound_velocity_m_per_s", p.rebound_velocity},
+          {"peak_deceleration_g", p.peak_deceleration},
+          {"time_of_peak_deceleration_ms", p.time_of_peak_deceleration},
+          {"peak_deceleration_cfc60_g", maybe(p.peak_deceleration_cfc60)},
+          {"time_of_peak_deceleration_cfc60_ms", maybe(p.time_of_peak_deceleration_cfc60)},
+          {"mean_deceleration_g", p.mean_deceleration},
+          {"olc_g", maybe(p.olc)}};
+}
+
 }  // namespace
 
 nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, const RunInfo& info) {
@@ -454,6 +494,7 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
                                       {"time_of_max_displacement_ms", far.time}};
   }
   j["rigid_bodies"] = bodies;
+  if (info.crash) j["crash"] = crash_summary(*info.crash);
   json joints = json::object();
   for (const auto& jt : m.joints) {
     json joint = {{"core", jt.deformable ? "deformable" : "rigid"},

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "macrocrash/model/model.hpp"
+#include "macrocrash/output/crash_pulse.hpp"
 #include "macrocrash/solver/simulation.hpp"
 
 namespace macrocrash::output {
@@ -38,11 +40,14 @@ class HistoryRecorder {
   HistoryRecorder(const model::Model& m, const solver::Simulation& sim);
   // Appends a row; returns the energies it recorded.
   solver::Energies record(const solver::Simulation& sim);
-  // Every step: the rigid bodies' largest displacements (cheaper and finer than the rows).
+  // Every step: the rigid bodies' largest displacements and the crash pulse's extremes
+  // (cheaper and finer than the rows).
   void observe(const solver::Simulation& sim);
   // The table, with the walls' CFC 60 forces (wall_forces_cfc60(), computed once by the
-  // caller, which also gives them to the summary) as its last columns when not empty.
-  std::string csv(const std::vector<std::vector<double>>& wall_forces_cfc60) const;
+  // caller, which also gives them to the summary) and then the crash pulse's columns
+  // (crash_pulse(), likewise) as its last columns when not empty.
+  std::string csv(const std::vector<std::vector<double>>& wall_forces_cfc60,
+                  const std::optional<CrashPulse>& crash) const;
   double max_balance_error() const { return max_error_; }
   std::size_t rows() const { return rows_.size(); }
   const std::vector<BodyExtreme>& body_extremes() const { return bodies_; }
@@ -51,8 +56,13 @@ class HistoryRecorder {
   // impulse per step, not a force), through the CFC 60 filter (core/cfc_filter.hpp). Empty
   // when the rows are too far apart for CFC 60 (less than 600 per second).
   std::vector<std::vector<double>> wall_forces_cfc60() const;
+  // The crash pulse (crash_pulse.hpp) when the run has one: a wall or barrier, or a named
+  // output.crash_body.
+  std::optional<CrashPulse> crash_pulse() const;
 
  private:
+  std::vector<double> times() const;  // of the rows, ms
+
   std::vector<std::string> header_;
   std::vector<int> nodes_;  // node indices
   std::vector<solver::ElementRef> elements_;
@@ -61,6 +71,7 @@ class HistoryRecorder {
   std::vector<std::vector<double>> rows_;
   std::vector<std::vector<double>> wall_impulses_;  // per row, per wall (N s)
   std::vector<std::string> wall_names_;
+  CrashPulseRecorder crash_;
   double max_error_ = 0;
 };
 
@@ -79,7 +90,7 @@ class StateWriter {
 std::string vtu(const solver::Simulation& sim);
 
 struct RunInfo {
-  std::string status = "completed";  // or "unstable"
+  std::string status = "completed";  // or "unstable", "interrupted"
   std::string message;
   double wall_time_s = 0;
   int threads = 1;
@@ -87,6 +98,7 @@ struct RunInfo {
   double max_balance_error = 0;
   std::vector<BodyExtreme> bodies;  // per rigid body, from HistoryRecorder::observe
   std::vector<std::vector<double>> wall_forces_cfc60;  // per wall, from HistoryRecorder
+  std::optional<CrashPulse> crash;                     // from HistoryRecorder
 };
 
 nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, const RunInfo& info);

@@ -385,6 +385,24 @@ Energies Simulation::energies() const {
   return e;
 }
 
+Simulation::MassCentre Simulation::mass_centre() const {
+  MassCentre c;
+  Vec3 moment = Vec3::Zero(), momentum = Vec3::Zero();
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    // A rigid body's slaves are in its centre's mass.
+    if (!active_[i] || rigid_of_[i] >= 0 || (fixed_[i] & 7) == 7) continue;
+    const double m = nodes_.mass[i];
+    c.mass += m;
+    moment += m * displacement(i);
+    momentum += m * velocity(i);
+  }
+  if (c.mass > 0) {
+    c.displacement = moment / c.mass;
+    c.velocity = momentum / c.mass;
+  }
+  return c;
+}
+
 std::string Simulation::fastest_node() const {
   std::size_t best = 0;
   double speed = -1;

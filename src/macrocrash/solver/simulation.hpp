@@ -91,6 +91,14 @@ class Simulation {
   std::size_t rigid_body_count() const { return rigid_.size(); }
   std::size_t rigid_body_node(std::size_t k) const { return rigid_[k].master; }
   Vec3 rigid_body_rotation(std::size_t k) const;  // about the origin, all nodes
+  // The centre of mass of the whole model at the current time: every node mass, mass element
+  // and rigid body that moves (a node held in all three translations is ground, not model).
+  struct MassCentre {
+    double mass = 0;                   // kg
+    Vec3 displacement = Vec3::Zero();  // mm since t = 0
+    Vec3 velocity = Vec3::Zero();      // m/s: the total momentum over the mass
+  };
+  MassCentre mass_centre() const;
   // control.stop_on_rebound: the body's centre now moves against its initial velocity.
   bool rebounded() const {
     return rebound_master_ >= 0 &&

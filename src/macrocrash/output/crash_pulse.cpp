@@ -1,0 +1,104 @@
+// The crash pulse; see crash_pulse.hpp and docs/derivations.md §17.
+#include "macrocrash/output/crash_pulse.hpp"
+
+#include <algorithm>
+
+#include "macrocrash/core/cfc_filter.hpp"
+#include "macrocrash/core/occupant_load.hpp"
+
+namespace macrocrash::output {
+namespace {
+
+// Below this speed a body is at rest: round-off cannot set the direction of travel.
+constexpr double kAtRest = 1e-6;  // m/s
+// (m/s) / ms = 1000 m/s^2, in g.
+constexpr double kPerMsInG = 1000 / kStandardGravity;
+
+}  // namespace
+
+CrashPulseRecorder::CrashPulseRecorder(const model::Model& m, const solver::Simulation& sim)
+    : body_(m.output.crash_body) {
+  if (body_ != "cg") {
+    const auto& bodies = m.rigid_bodies;
+    for (std::size_t k = 0; k < bodies.size(); ++k)
+      if (bodies[k].name == body_) master_ = long(sim.rigid_body_node(k));
+  }
+  const bool impact = !sim.walls().empty() || !sim.barriers().empty() || m.output.crash_body_given;
+  const double mass =
+      master_ >= 0 ? sim.nodes().mass[std::size_t(master_)] : sim.mass_centre().mass;
+  enabled_ = impact && mass > 0;
+}
+
+CrashPulseRecorder::Motion CrashPulseRecorder::motion(const solver::Simulation& sim) const {
+  if (master_ >= 0) {
+    const auto n = std::size_t(master_);
+    return {sim.displacement(n), sim.velocity(n)};
+  }
+  const solver::Simulation::MassCentre c = sim.mass_centre();
+  return {c.displacement, c.velocity};
+}
+
+void CrashPulseRecorder::observe(const solver::Simulation& sim) {
+  if (!enabled_) return;
+  const Motion now = motion(sim);
+  const double t = sim.time();
+  if (direction_.isZero()) {
+    if (now.velocity.norm() <= kAtRest) return;
+    direction_ = now.velocity.normalized();
+    if (sim.steps() == 0) initial_velocity_ = now.velocity.norm();
+  }
+  const double d = now.displacement.dot(direction_), v = now.velocity.dot(direction_);
+  if (d > crush_) {
+    crush_ = d;
+    crush_time_ = t;
+  }
+  if (v > 0) forward_seen_ = true;
+  if (forward_seen_ && !zero_time_ && v <= 0) {
+    zero_time_ = t;
+    zero_velocity_ = v;
+  }
+  end_time_ = t;
+  end_velocity_ = v;
+}
+
+void CrashPulseRecorder::record(const solver::Simulation& sim) {
+  if (!enabled_) return;
+  times_.push_back(sim.time());
+  rows_.push_back(motion(sim));
+}
+
+CrashPulse CrashPulseRecorder::result() const {
+  CrashPulse p;
+  p.body = body_;
+  p.direction = direction_;
+  p.initial_velocity = initial_velocity_;
+  p.dynamic_crush = crush_;
+  p.time_of_dynamic_crush = crush_time_;
+  p.time_to_zero_velocity = zero_time_;
+  p.rebound_velocity = -end_velocity_ + 0.0;
+  const double until = zero_time_.value_or(end_time_);
+  const double v_until = zero_time_ ? zero_velocity_ : end_velocity_;
+  if (until > 0) p.mean_deceleration = (initial_velocity_ - v_until) / until * kPerMsInG;
+  for (const Motion& r : rows_) {
+    p.displacement.push_back(r.displacement.dot(direction_) + 0.0);
+    p.velocity.push_back(r.velocity.dot(direction_) + 0.0);
+  }
+  // Slowing down is positive: minus the mean rate of the forward velocity over each row.
+  p.deceleration = interval_rates(times_, p.velocity);
+  for (double& a : p.deceleration) a = -a * kPerMsInG + 0.0;
+  p.deceleration_cfc60 = cfc_filter_rows(times_, p.deceleration, 60);
+  if (!p.deceleration.empty()) {
+    const auto peak = std::max_element(p.deceleration.begin(), p.deceleration.end());
+    p.peak_deceleration = *peak;
+    p.time_of_peak_deceleration = times_[std::size_t(peak - p.deceleration.begin())];
+  }
+  if (!p.deceleration_cfc60.empty()) {
+    const auto peak = std::max_element(p.deceleration_cfc60.begin(), p.deceleration_cfc60.end());
+    p.peak_deceleration_cfc60 = *peak;
+    p.time_of_peak_deceleration_cfc60 = times_[std::size_t(peak - p.deceleration_cfc60.begin())];
+  }
+  p.olc = occupant_load_criterion(times_, p.velocity);
+  return p;
+}
+
+}  // namespace macrocrash::output

@@ -1,0 +1,12 @@
+# output.crash_body names a rigid body the model does not have (it has 'sled').
+nodes:
+  1: [0, 0, 0]
+  2: [100, 0, 0]
+rigid_bodies:
+  - {name: sled, nodes: [1, 2], mass: 100 kg}
+initial_velocity:
+  - {nodes: [1, 2], velocity: [-10 m/s, 0, 0]}
+walls:
+  - {name: wall, point: [-10, 0, 0], normal: [1, 0, 0]}
+control: {end_time: 1 ms}
+output: {crash_body: car}
