@@ -74,3 +74,5 @@ add_test(NAME cli_barrier_outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/barrier_outputs.sh $<TARGET_FILE:macrocrash>)
 add_test(NAME cli_crash_pulse
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/crash_pulse.sh $<TARGET_FILE:macrocrash>)
+add_test(NAME cli_interrupt
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:macrocrash>)

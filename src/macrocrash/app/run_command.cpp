@@ -1,12 +1,19 @@
 // `macrocrash run MODEL.yaml [-o DIR] [--threads N] [--quiet]`: reads the model, runs it to its
 // end time, writes DIR/summary.json, DIR/history.csv and DIR/states.pvd (+ states/*.vtu).
 // Nothing is written when the input is bad; an unstable run keeps what it wrote, adds its last
-// good state and a summary saying what went wrong, and exits with 3.
+// good state and a summary saying what went wrong, and exits with 3. SIGINT or SIGTERM stops
+// the run after its current step with the same outputs up to there (status "interrupted"),
+// exit 130 or 143. A progress line goes to stderr when it is a terminal, once the run has
+// lasted a second.
 #include "macrocrash/app/run_command.hpp"
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -30,9 +37,51 @@ std::string default_dir(const std::string& file) {
   return std::filesystem::path(file).stem().string() + "-results";
 }
 
+// The signal that asked the run to stop, or 0: the handler only sets it, the step loop reads it
+// once per step.
+volatile std::sig_atomic_t stop_signal = 0;
+void on_stop_signal(int signal) {
+  stop_signal = signal;
+}
+
+// SIGINT and SIGTERM set stop_signal while it lives; the handlers before it come back after.
+// It overrides an ignored SIGINT too (a shell starts background jobs so): a run asked to stop
+// should stop cleanly however it was started.
+class StopSignals {
+ public:
+  StopSignals() {
+    stop_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = on_stop_signal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART;  // the output files' writes go on through a signal
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
+
+// "42 s", "3 min 05 s", "2 h 07 min": the time left of the progress line.
+std::string format_duration(double seconds) {
+  const long s = std::lround(seconds);
+  if (s < 60) return fmt::format("{} s", s);
+  if (s < 3600) return fmt::format("{} min {:02d} s", s / 60, s % 60);
+  return fmt::format("{} h {:02d} min", s / 3600, s / 60 % 60);
+}
+
 int run(const RunArgs& a) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
+  const StopSignals signals;  // from the start: a signal while reading stops the run at t = 0
   model::Model m;
   std::unique_ptr<solver::Simulation> sim;
   const std::string dir = a.dir.empty() ? default_dir(a.file) : a.dir;
@@ -64,7 +113,10 @@ int run(const RunArgs& a) {
       m.output.history_interval > 0 ? m.output.history_interval : end / 1000;
   const double state_interval = m.output.state_interval > 0 ? m.output.state_interval : end / 20;
   double next_history = 0, next_state = 0;
-  auto last_progress = clock::now();
+  // The progress line: on a terminal only, once the run has lasted a second, every 250 ms.
+  const bool progress = !a.quiet && isatty(STDERR_FILENO) == 1;
+  const auto loop_start = clock::now();
+  auto last_progress = loop_start;
   bool shown_progress = false;
   const double eps = 1e-9 * sim->dt();
   int code = 0;
@@ -74,12 +126,20 @@ int run(const RunArgs& a) {
       history.observe(*sim);
       const double t = sim->time();
       const bool rebounded = sim->rebounded();
-      const bool last = t > end - 0.5 * sim->dt() || rebounded;
+      const int caught = stop_signal;
+      const bool last = t > end - 0.5 * sim->dt() || rebounded || caught != 0;
       if (rebounded)
         info.message = fmt::format(
             "stopped at t = {:.6g} ms: rigid body '{}' rebounded (its "
             "velocity turned against its initial velocity)",
             t, m.control.stop_on_rebound);
+      if (caught != 0) {
+        info.status = "interrupted";
+        info.message =
+            fmt::format("interrupted at t = {:.6g} ms by {}: the outputs hold the run up to there",
+                        t, caught == SIGINT ? "SIGINT" : "SIGTERM");
+        code = 128 + caught;
+      }
       if (t >= next_history - eps || last) {
         const solver::Energies e = history.record(*sim);
         next_history += history_interval;
@@ -109,16 +169,18 @@ int run(const RunArgs& a) {
         states.write(*sim);
         next_state += state_interval;
       }
-      if (!a.quiet && clock::now() - last_progress > std::chrono::milliseconds(250)) {
-        shown_progress = true;
-        last_progress = clock::now();
-        const double elapsed = std::chrono::duration<double>(last_progress - start).count();
-        const double eta = t > 0 ? elapsed * (end - t) / t : 0.0;
-        std::cerr << fmt::format(
-                         "\rt = {:.4g}/{:.4g} ms  steps {}  dt {:.3g} ms  energy error "
-                         "{:.3f} %  ETA {:.1f} s   ",
-                         t, end, sim->steps(), sim->dt(), 100 * sim->energies().balance_error, eta)
-                  << std::flush;
+      if (progress) {
+        const auto now = clock::now();
+        if (now - last_progress > std::chrono::milliseconds(250) &&
+            now - start > std::chrono::seconds(1)) {
+          shown_progress = true;
+          last_progress = now;
+          const double running = std::chrono::duration<double>(now - loop_start).count();
+          const std::string left = t > 0 ? format_duration(running * (end - t) / t) : "?";
+          std::cerr << fmt::format("\rt = {:.4g} / {:.4g} ms  {:.3g} steps/s  {} left      ", t,
+                                   end, double(sim->steps()) / running, left)
+                    << std::flush;
+        }
       }
       if (last) break;
       sim->advance();
@@ -146,10 +208,10 @@ int run(const RunArgs& a) {
     std::cerr << "macrocrash run: " << e.what() << "\n";
     return 1;
   }
-  if (!a.quiet && shown_progress) std::cerr << "\r" << std::string(100, ' ') << "\r";
-  if (code == 3) {
+  if (shown_progress) std::cerr << "\r" << std::string(80, ' ') << "\r";
+  if (code != 0) {  // unstable (3) or interrupted (130, 143)
     std::cerr << a.file << ": " << info.message << "\n";
-    return 3;
+    return code;
   }
   if (!a.quiet) {
     const solver::Energies e = sim->energies();
