@@ -4,8 +4,11 @@ set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev
           nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
           libnlopt-dev
-          python3)  # python3: the command-line tests check JSON and CSV outputs with it
+          python3   # python3: the command-line tests check JSON and CSV outputs with it
+          libjs-three)  # three.js, inlined into `macrocrash report` for its 3-D view
 if [[ "${MACROCRASH_WITH_VTK:-0}" == 1 ]]; then packages+=(python3-vtk9); fi
+# The report's browser test opens the reports in headless Chromium.
+if [[ "${MACROCRASH_WITH_BROWSER:-0}" == 1 ]]; then packages+=(chromium); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,7 +3,9 @@
 # whole test suite in both. This is the README's test command and what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-MACROCRASH_WITH_VTK="${MACROCRASH_WITH_VTK:-1}" bash scripts/setup.sh  # the VTK reader test needs python3-vtk9
+# The VTK reader test needs python3-vtk9, the report's browser test chromium.
+MACROCRASH_WITH_VTK="${MACROCRASH_WITH_VTK:-1}" MACROCRASH_WITH_BROWSER="${MACROCRASH_WITH_BROWSER:-1}" \
+  bash scripts/setup.sh
 jobs=$(nproc)
 for preset in release asan; do
   cmake --preset "$preset" >/dev/null

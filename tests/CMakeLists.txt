@@ -4,6 +4,7 @@ add_executable(macrocrash_tests
   core/test_cfc_filter.cpp
   core/test_units.cpp
   core/test_svg_plot.cpp
+  core/test_report.cpp
   section/test_superfolding.cpp
   section/test_geometry.cpp
   section/test_beam_torsion.cpp
@@ -71,3 +72,9 @@ add_test(NAME cli_wall_surface
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/wall_surface.sh $<TARGET_FILE:macrocrash>)
 add_test(NAME cli_barrier_outputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/barrier_outputs.sh $<TARGET_FILE:macrocrash>)
+# `macrocrash report` in headless Chromium: no console error, every plot, frame and the 3-D view
+# drawn, the plots that do not apply left out, a screenshot (needs chromium: scripts/setup.sh
+# with MACROCRASH_WITH_BROWSER=1).
+add_test(NAME cli_report_browser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.sh $<TARGET_FILE:macrocrash>
+          ${PROJECT_SOURCE_DIR}/examples)

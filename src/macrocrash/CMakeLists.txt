@@ -26,6 +26,7 @@ add_library(macrocrash_lib
   solver/barrier.cpp
   solver/body_contact.cpp
   output/run_output.cpp
+  output/report.cpp
   validation/axial_validation.cpp
   validation/superbeam_runs.cpp
   validation/validation_report.cpp
@@ -36,5 +37,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(macrocrash_lib PUBLIC Threads::Threads Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt NLopt::nlopt)
 
 add_executable(macrocrash app/main.cpp app/section_command.cpp app/validate_command.cpp app/run_command.cpp
-  app/plot_command.cpp)
+  app/plot_command.cpp app/report_command.cpp)
 target_link_libraries(macrocrash PRIVATE macrocrash_lib CLI11::CLI11)

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "macrocrash/app/plot_command.hpp"
+#include "macrocrash/app/report_command.hpp"
 #include "macrocrash/app/run_command.hpp"
 #include "macrocrash/app/section_command.hpp"
 #include "macrocrash/app/validate_command.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   macrocrash::app::add_validate_command(app, exit_code);
   macrocrash::app::add_run_command(app, exit_code);
   macrocrash::app::add_plot_command(app, exit_code);
+  macrocrash::app::add_report_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,9 +10,7 @@
 
 namespace macrocrash::output {
 
-namespace {
-
-std::string escaped(const std::string& text) {
+std::string xml_escaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     if (c == '&')
@@ -28,6 +26,8 @@ std::string escaped(const std::string& text) {
   }
   return out;
 }
+
+namespace {
 
 constexpr double kWidth = 640, kHeight = 400;
 constexpr double kLeft = 70, kRight = 20, kTop = 40, kBottom = 55;
@@ -51,7 +51,28 @@ std::vector<double> nice_ticks(double low, double high, int target) {
   return ticks;
 }
 
-std::string line_plot_svg(const Plot& plot) {
+std::vector<PlotSeries> stacked_series(const std::vector<PlotSeries>& series) {
+  std::size_t n = series.empty() ? 0 : series.front().points.size();
+  for (const auto& s : series) n = std::min(n, s.points.size());
+  std::vector<PlotSeries> out = series;
+  std::vector<double> sum(n, 0.0);
+  for (auto& s : out) {
+    s.points.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::isfinite(s.points[i].second)) sum[i] += s.points[i].second;
+      s.points[i].second = sum[i];
+    }
+  }
+  return out;
+}
+
+std::string line_plot_svg(const Plot& given) {
+  Plot stacked_plot;
+  if (given.stacked) {
+    stacked_plot = given;
+    stacked_plot.series = stacked_series(given.series);
+  }
+  const Plot& plot = given.stacked ? stacked_plot : given;
   double x_min = 0, x_max = -std::numeric_limits<double>::infinity();
   double y_min = 0, y_max = -std::numeric_limits<double>::infinity();
   for (const auto& s : plot.series)
@@ -76,7 +97,7 @@ std::string line_plot_svg(const Plot& plot) {
       "viewBox=\"0 0 {0} {1}\" font-family=\"sans-serif\" font-size=\"12\">\n"
       "<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n"
       "<text x=\"{2}\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">{3}</text>\n",
-      kWidth, kHeight, kWidth / 2, escaped(plot.title));
+      kWidth, kHeight, kWidth / 2, xml_escaped(plot.title));
   for (double t : x_ticks)
     svg += fmt::format(
         "<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#ddd\"/>"
@@ -92,34 +113,51 @@ std::string line_plot_svg(const Plot& plot) {
       "<text x=\"{4}\" y=\"{5}\" text-anchor=\"middle\">{6}</text>\n"
       "<text x=\"16\" y=\"{7}\" text-anchor=\"middle\" transform=\"rotate(-90 16 "
       "{7})\">{8}</text>\n",
-      kLeft, kTop, plot_w, plot_h, kLeft + plot_w / 2, kHeight - 12, escaped(plot.x_label),
-      kTop + plot_h / 2, escaped(plot.y_label));
+      kLeft, kTop, plot_w, plot_h, kLeft + plot_w / 2, kHeight - 12, xml_escaped(plot.x_label),
+      kTop + plot_h / 2, xml_escaped(plot.y_label));
   double legend_y = kTop + 16;
-  for (const auto& s : plot.series) {
+  auto coordinates = [&](const std::vector<std::pair<double, double>>& points) {
+    std::string text;
+    for (const auto& [x, y] : points)
+      if (std::isfinite(x) && std::isfinite(y)) text += fmt::format("{:.2f},{:.2f} ", px(x), py(y));
+    if (!text.empty()) text.pop_back();
+    return text;
+  };
+  for (std::size_t k = 0; k < plot.series.size(); ++k) {
+    const PlotSeries& s = plot.series[k];
     const char* dash = s.dashed ? " stroke-dasharray=\"6 4\"" : "";
-    if (s.markers) {
+    if (plot.stacked) {
+      // The area between this series' top edge and the one below it (the x axis for the first).
+      auto below = k > 0 ? plot.series[k - 1].points : s.points;
+      if (k == 0)
+        for (auto& p : below) p.second = 0;
+      std::reverse(below.begin(), below.end());
+      svg += fmt::format(
+          "<polygon fill=\"{0}\" fill-opacity=\"0.55\" stroke=\"{0}\" stroke-width=\"1\" "
+          "points=\"{1} {2}\"/>\n",
+          xml_escaped(s.colour), coordinates(s.points), coordinates(below));
+      svg += fmt::format(
+          "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"30\" height=\"10\" fill=\"{}\" "
+          "fill-opacity=\"0.55\"/>",
+          kLeft + plot_w - 190, legend_y - 5, xml_escaped(s.colour));
+    } else if (s.markers) {
       for (const auto& [x, y] : s.points)
         if (std::isfinite(x) && std::isfinite(y))
           svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\" fill=\"{}\"/>\n", px(x),
-                             py(y), escaped(s.colour));
+                             py(y), xml_escaped(s.colour));
       svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\" fill=\"{}\"/>",
-                         kLeft + plot_w - 175, legend_y, escaped(s.colour));
+                         kLeft + plot_w - 175, legend_y, xml_escaped(s.colour));
     } else {
-      std::string points;
-      for (const auto& [x, y] : s.points)
-        if (std::isfinite(x) && std::isfinite(y))
-          points += fmt::format("{:.2f},{:.2f} ", px(x), py(y));
-      if (!points.empty()) points.pop_back();
       svg += fmt::format(
           "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"{} points=\"{}\"/>\n",
-          escaped(s.colour), dash, points);
+          xml_escaped(s.colour), dash, coordinates(s.points));
       svg += fmt::format(
           "<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{2:.2f}\" y2=\"{1:.2f}\" stroke=\"{3}\" "
           "stroke-width=\"1.5\"{4}/>",
-          kLeft + plot_w - 190, legend_y, kLeft + plot_w - 160, escaped(s.colour), dash);
+          kLeft + plot_w - 190, legend_y, kLeft + plot_w - 160, xml_escaped(s.colour), dash);
     }
     svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", kLeft + plot_w - 154,
-                       legend_y + 4, escaped(s.name));
+                       legend_y + 4, xml_escaped(s.name));
     legend_y += 18;
   }
   svg += "</svg>\n";

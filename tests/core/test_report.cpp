@@ -1,0 +1,147 @@
+// The crash report's pieces that can be checked by hand: reading a tiny hand-written state,
+// the choice of frames every 10 ms, the sums of a stacked-area plot, and that a title cannot
+// break the page's HTML.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "macrocrash/output/report.hpp"
+#include "macrocrash/output/svg_plot.hpp"
+
+namespace {
+
+using namespace macrocrash::output;
+
+// Three points, one line cell and one polyline cell of three points (two segments).
+constexpr const char* kVtu = R"(<?xml version="1.0"?>
+<VTKFile type="UnstructuredGrid" version="0.1" byte_order="LittleEndian">
+<UnstructuredGrid>
+<Piece NumberOfPoints="3" NumberOfCells="2">
+<PointData Vectors="displacement_mm">
+<DataArray type="Float64" Name="displacement_mm" NumberOfComponents="3" format="ascii">
+9 9 9
+9 9 9
+9 9 9
+</DataArray>
+</PointData>
+<Points>
+<DataArray type="Float64" NumberOfComponents="3" format="ascii">
+0 0 0
+100 0 -2.5
+1e2 50 0
+</DataArray>
+</Points>
+<Cells>
+<DataArray type="Int32" Name="connectivity" format="ascii">
+0 1
+0 1 2
+</DataArray>
+<DataArray type="Int32" Name="offsets" format="ascii">
+2 5 </DataArray>
+<DataArray type="UInt8" Name="types" format="ascii">
+3 4 </DataArray>
+</Cells>
+</Piece>
+</UnstructuredGrid>
+</VTKFile>
+)";
+
+TEST(Report, ReadsTheCurrentPointsAndTheCellsAsSegments) {
+  const VtuState s = parse_vtu(kVtu);
+  ASSERT_EQ(s.points.size(), 3u);  // from <Points>, not the displacement array before it
+  EXPECT_EQ(s.points[1], (std::array<double, 3>{100, 0, -2.5}));
+  EXPECT_EQ(s.points[2], (std::array<double, 3>{100, 50, 0}));
+  ASSERT_EQ(s.segments.size(), 3u);
+  EXPECT_EQ(s.segments[0], (std::array<int, 2>{0, 1}));
+  EXPECT_EQ(s.segments[1], (std::array<int, 2>{0, 1}));
+  EXPECT_EQ(s.segments[2], (std::array<int, 2>{1, 2}));
+}
+
+TEST(Report, RefusesABrokenState) {
+  std::string wrong_count = kVtu;
+  wrong_count.replace(wrong_count.find("NumberOfPoints=\"3\""), 18, "NumberOfPoints=\"4\"");
+  EXPECT_THROW(parse_vtu(wrong_count), std::runtime_error);
+  std::string bad_index = kVtu;
+  bad_index.replace(bad_index.find("0 1 2"), 5, "0 1 7");
+  EXPECT_THROW(parse_vtu(bad_index), std::runtime_error);
+  EXPECT_THROW(parse_vtu("<VTKFile/>"), std::runtime_error);
+  std::string letters = kVtu;
+  letters.replace(letters.find("100 0 -2.5"), 10, "100 zero 0");
+  EXPECT_THROW(parse_vtu(letters), std::runtime_error);
+}
+
+TEST(Report, ReadsTheStateListOfThePvd) {
+  const auto states = parse_pvd(
+      "<Collection>\n<DataSet timestep=\"0\" group=\"\" part=\"0\" "
+      "file=\"states/state_0000.vtu\"/>\n"
+      "<DataSet timestep=\"5.25\" group=\"\" part=\"0\" file=\"states/state_0001.vtu\"/>\n");
+  ASSERT_EQ(states.size(), 2u);
+  EXPECT_EQ(states[1].time_ms, 5.25);
+  EXPECT_EQ(states[1].file, "states/state_0001.vtu");
+}
+
+TEST(Report, FramesAreTheStatesNearestToEveryTenMilliseconds) {
+  // States every 5 ms and a last one at 67 ms (a run stopped at the rebound): 0, 10, ..., 60,
+  // and for 70 the state at 67 (nearer than 65; 70 is less than half an interval past it).
+  std::vector<double> t;
+  for (int k = 0; k <= 13; ++k) t.push_back(5.0 * k);
+  t.push_back(67);
+  const auto f = frames_every(t, 10);
+  EXPECT_EQ(f, (std::vector<std::size_t>{0, 2, 4, 6, 8, 10, 12, 14}));
+  // States every 3 ms to 21 ms: nearest to 0, 10 (9), 20 (21).
+  EXPECT_EQ(frames_every({0, 3, 6, 9, 12, 15, 18, 21}, 10), (std::vector<std::size_t>{0, 3, 7}));
+  // Sparse states: a state nearest to two targets is drawn once.
+  EXPECT_EQ(frames_every({0, 40}, 10), (std::vector<std::size_t>{0, 1}));
+  EXPECT_TRUE(frames_every({}, 10).empty());
+}
+
+TEST(Report, StackedAreasAreRunningSums) {
+  const std::vector<PlotSeries> parts{
+      {"a", "#000", {{0, 1}, {1, 2}, {2, 3}}, false, false},
+      {"b", "#111", {{0, 10}, {1, 20}}, false, false},
+      {"c", "#222", {{0, 100}, {1, std::nan("")}, {2, 5}}, false, false}};
+  const auto s = stacked_series(parts);
+  ASSERT_EQ(s.size(), 3u);
+  for (const auto& p : s) EXPECT_EQ(p.points.size(), 2u);  // cut to the shortest
+  EXPECT_EQ(s[0].points[1].second, 2);
+  EXPECT_EQ(s[1].points[0].second, 11);
+  EXPECT_EQ(s[1].points[1].second, 22);
+  EXPECT_EQ(s[2].points[0].second, 111);
+  EXPECT_EQ(s[2].points[1].second, 22);  // no data adds nothing
+  EXPECT_EQ(s[2].points[1].first, 1);
+  Plot plot{"energy", "t", "E", parts, true};
+  const std::string svg = line_plot_svg(plot);
+  EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 0, true);
+  std::size_t polygons = 0;
+  for (std::size_t at = svg.find("<polygon"); at != std::string::npos;
+       at = svg.find("<polygon", at + 1))
+    ++polygons;
+  EXPECT_EQ(polygons, 3u);
+}
+
+TEST(Report, TitlesAreEscapedAndTheFolderIsChecked) {
+  const auto dir = std::filesystem::temp_directory_path() / "macrocrash-test-report";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  EXPECT_THROW(report_html(dir.string(), {}), ReportInputError);  // no summary.json
+  std::ofstream(dir / "summary.json")
+      << R"({"title": "</title><script>alert(1)</script> & \"crash\"", "status": "completed",
+            "crash": {"body": "cell", "olc_g": 21.5, "peak_deceleration_cfc60_g": null}})";
+  EXPECT_THROW(report_html(dir.string(), {}), ReportInputError);  // no history.csv
+  std::ofstream(dir / "history.csv") << "time_ms,kinetic_J,internal_J\n0,10,0\n1,4,6\n";
+  const std::string html = report_html(dir.string(), {});
+  EXPECT_EQ(html.find("<script>alert"), std::string::npos);
+  EXPECT_NE(
+      html.find("&lt;/title&gt;&lt;script&gt;alert(1)&lt;/script&gt; &amp; &quot;crash&quot;"),
+      std::string::npos);
+  EXPECT_NE(html.find("Occupant load criterion, OLC (g)</th><td>21.5"), std::string::npos);
+  EXPECT_NE(html.find("data-plot=\"energy\""), std::string::npos);
+  EXPECT_EQ(html.find("data-plot=\"part_energy\""), std::string::npos);
+  EXPECT_NE(html.find("libjs-three"), std::string::npos);  // no three.js given: says so
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
