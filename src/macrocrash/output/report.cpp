@@ -147,7 +147,8 @@ struct Column {
 std::string table_of(const json& object, const char* heading, const char* first,
                      const std::vector<Column>& columns) {
   if (!object.is_object() || object.empty()) return "";
-  std::string s = fmt::format("<h3>{}</h3>\n<table>\n<tr><th>{}</th>", heading, first);
+  std::string s =
+      fmt::format("<div class=\"block\"><h3>{}</h3>\n<table>\n<tr><th>{}</th>", heading, first);
   for (const auto& c : columns) s += fmt::format("<th>{}</th>", c.label);
   s += "</tr>\n";
   for (const auto& [name, entry] : object.items()) {
@@ -156,7 +157,7 @@ std::string table_of(const json& object, const char* heading, const char* first,
       s += fmt::format("<td>{}</td>", entry.contains(c.key) ? cell(entry[c.key]) : "—");
     s += "</tr>\n";
   }
-  return s + "</table>\n";
+  return s + "</table></div>\n";
 }
 
 // The crash-pulse figures of summary.json "crash", known keys first with their labels, any
@@ -202,10 +203,11 @@ std::string joints_tables(const json& joints) {
       }
     }
   if (!rows.empty())
-    s += "<h3>Joint branches (weak / strong check)</h3>\n<table>\n<tr><th>Joint</th>"
+    s += "<div class=\"block\"><h3>Joint branches (weak / strong check)</h3>\n<table>\n"
+         "<tr><th>Joint</th>"
          "<th>Branch</th><th>Mode</th><th>Rating</th><th>Governs</th><th>Core / leg, "
          "axial</th><th>in-plane</th><th>out-of-plane</th><th>Advice</th></tr>\n" +
-         rows + "</table>\n";
+         rows + "</table></div>\n";
   return s;
 }
 
@@ -330,7 +332,8 @@ struct Box {
 std::string view_svg(const VtuState& s, const Box& box, int u, int v, double scale,
                      const char* u_name, const char* v_name, const char* css) {
   constexpr double pad = 14;
-  const double width = (box.hi[u] - box.lo[u]) * scale + 2 * pad;
+  // (At least wide enough for the axis names: a tube seen end-on is a dot.)
+  const double width = std::max(80.0, (box.hi[u] - box.lo[u]) * scale + 2 * pad);
   const double height = (box.hi[v] - box.lo[v]) * scale + 2 * pad;
   auto px = [&](const std::array<double, 3>& p) { return pad + (p[u] - box.lo[u]) * scale; };
   auto py = [&](const std::array<double, 3>& p) {
@@ -441,7 +444,8 @@ td { font-variant-numeric: tabular-nums; }
 .status { display: inline-block; padding: 2px 10px; border-radius: 4px; font-weight: bold; }
 .status-ok { background: #d9f2d9; } .status-unstable { background: #f8d0d0; }
 .status-interrupted { background: #fbe7c0; }
-.facts th { background: #f4f4f4; }
+.facts th { background: #f4f4f4; font-weight: normal; }
+.blocks { display: flex; flex-wrap: wrap; gap: 0 28px; align-items: flex-start; }
 .plots { display: flex; flex-wrap: wrap; gap: 8px; }
 .plots figure { margin: 0; flex: 0 1 calc(50% - 8px); min-width: 420px; }
 .plots figure svg { width: 100%; height: auto; }
@@ -594,20 +598,22 @@ std::string header(const json& summary, const std::string& dir) {
                   xml_escaped(shown), xml_escaped(status), xml_escaped(status));
   if (summary.contains("message") && summary["message"].is_string())
     s += " " + xml_escaped(summary["message"].get<std::string>());
-  s += "</p>\n<table class=\"facts\">\n";
+  s += "</p>\n";
+  // One row of headings over one of values: the run at a glance, in little height.
+  std::string labels, values;
   auto fact = [&](const char* label, const char* key, const char* unit, double scale = 1) {
     if (!summary.contains(key) || !summary[key].is_number()) return;
-    s += fmt::format("<tr><th>{}</th><td>{} {}</td></tr>\n", label,
-                     number(scale * summary[key].get<double>()), unit);
+    labels += fmt::format("<th>{}</th>", label);
+    values += fmt::format("<td>{} {}</td>", number(scale * summary[key].get<double>()), unit);
   };
   fact("Simulated time", "end_time_ms", "ms");
   fact("Steps", "steps", "");
   fact("Time step", "dt_ms", "ms");
   fact("Wall time", "wall_time_s", "s");
-  fact("Energy balance error at the end", "energy_balance_error", "%", 100);
-  fact("Largest energy balance error", "max_energy_balance_error", "%", 100);
+  fact("Energy balance error, end", "energy_balance_error", "%", 100);
+  fact("largest", "max_energy_balance_error", "%", 100);
   fact("Added mass", "added_mass_kg", "kg");
-  s += "</table>\n";
+  s += fmt::format("<table class=\"facts\"><tr>{}</tr>\n<tr>{}</tr></table>\n", labels, values);
   if (summary.contains("notes") && summary["notes"].is_array() && !summary["notes"].empty()) {
     s += "<ul class=\"notes\">\n";
     for (const auto& n : summary["notes"]) s += "<li>" + cell(n) + "</li>\n";
@@ -784,7 +790,8 @@ std::string report_html(const std::string& dir_name, const ReportOptions& option
                 {"friction", "Friction (J)"},
                 {"external_work", "External work (J)"},
                 {"initial", "Initial (J)"}});
-  h += "<section id=\"tables\">\n<h2>Figures</h2>\n" + tables + "</section>\n";
+  h += "<section id=\"tables\">\n<h2>Figures</h2>\n<div class=\"blocks\">\n" + tables +
+       "</div>\n</section>\n";
   h += "<section id=\"plots\">\n<h2>Plots</h2>\n<div class=\"plots\">\n" + plots(history) +
        "</div>\n</section>\n";
   h += frames_section(states);
