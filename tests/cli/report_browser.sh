@@ -6,7 +6,8 @@
 # (<pre id="report-selfcheck">, written by the page's script) must show every plot with points,
 # every deformed frame with members in both views and the 3-D view drawn (WebGL calls and
 # pixels that are not the background). The drop tower, without walls, bodies or parts, must get
-# its energy plots and none of the others. The first screen of the front module's report is
+# its energy plots and none of the others; a copy of the front module's folder with the
+# crash-pulse block and columns added by hand gets the crash table and the deceleration plot. The first screen of the front module's report is
 # a real picture (PNG 1280 x 900, hundreds of different rows). Also: a folder that is not a results folder is
 # one line `DIR: ...`, exit 2, nothing written; without three.js the report is still written,
 # says so, and one line on stderr notes it.
@@ -24,6 +25,33 @@ fi
 
 "$BIN" run "$2/drop-tower/model.yaml" -o "$WORK/drop" --quiet || fail run_drop_tower "exit $?"
 "$BIN" run "$2/front-module/full-frontal.yaml" -o "$WORK/front" --quiet || fail run_front_module "exit $?"
+
+# The crash-pulse block and columns (`crash` in summary.json, crash_* in history.csv), added by
+# hand to a copy of the front module's folder: the report shows the table and the
+# deceleration plot, and takes the c.g. curves from the crash columns.
+cp -r "$WORK/front" "$WORK/crash"
+python3 - "$WORK/crash" <<'PY' || fail crash_folder "could not write the crash columns"
+import csv, json, sys
+d = sys.argv[1]
+s = json.load(open(f"{d}/summary.json"))
+s["crash"] = {"body": "cell", "dynamic_crush_mm": 521.6, "time_of_dynamic_crush_ms": 44.1,
+              "time_to_zero_velocity_ms": 44.0, "rebound_velocity_m_per_s": 0.002,
+              "peak_deceleration_g": 61.2, "peak_deceleration_cfc60_g": 48.5,
+              "mean_deceleration_g": 35.9, "olc_g": 27.3}
+json.dump(s, open(f"{d}/summary.json", "w"))
+rows = list(csv.reader(open(f"{d}/history.csv")))
+h = rows[0]
+vx, ux = h.index("body_cell_vx_m_per_s"), h.index("body_cell_ux_mm")
+with open(f"{d}/history.csv", "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(h + ["crash_velocity_m_per_s", "crash_displacement_mm", "crash_deceleration_g", "crash_deceleration_cfc60_g"])
+    prev = None
+    for r in rows[1:]:
+        t, v = float(r[0]), float(r[vx])
+        a = 0.0 if prev is None or t == prev[0] else (v - prev[1]) / (t - prev[0]) / 9.81
+        prev = (t, v)
+        w.writerow(r + [-v, -float(r[ux]), a, 0.8 * a])
+PY
 
 # Bad input.
 expect_refused not_a_folder missing "no such folder" none report missing
@@ -52,6 +80,12 @@ if "$BIN" report "$WORK/front" -o "$WORK/front.html" >"$WORK/out" 2>"$WORK/err" 
   ok report_front_module
 else
   fail report_front_module "$(snippet "$WORK/err")"
+fi
+if "$BIN" report "$WORK/crash" >"$WORK/out" 2>"$WORK/err" &&
+  grep -q "Occupant load criterion, OLC (g)</th><td>27.3" "$WORK/crash/report.html"; then
+  ok report_crash_block
+else
+  fail report_crash_block "$(snippet "$WORK/err")"
 fi
 if grep -q "wall_wall_force_kN" "$WORK/front/history.csv" && grep -q 'id="states-data"' "$WORK/front.html"; then
   ok three_js_inlined
@@ -82,7 +116,8 @@ console_problems() {
 }
 browse drop "$WORK/drop/report.html"
 browse front "$WORK/front.html"
-for name in drop front; do
+browse crash "$WORK/crash/report.html"
+for name in drop front crash; do
   problems=$(console_problems "$WORK/$name.log")
   if [ -z "$problems" ]; then ok "${name}_console_clean"; else fail "${name}_console_clean" "$problems"; fi
 done
@@ -95,6 +130,7 @@ expect = {
     "drop": ({"energy", "energy_error"}, {"force", "velocity", "displacement", "deceleration", "part_energy"}),
     "front": ({"force", "velocity", "displacement", "energy", "energy_error", "part_energy"}
               | ({"deceleration"} if "crash_deceleration_g" in header else set()), set()),
+    "crash": ({"force", "velocity", "displacement", "deceleration", "energy", "energy_error", "part_energy"}, set()),
 }
 for name, (present, absent) in expect.items():
     dom = open(f"{work}/{name}.dom").read()
@@ -124,6 +160,11 @@ for name, (present, absent) in expect.items():
         print(f"FAIL {name}_view3d: {g}")
     else:
         print(f"ok {name}_view3d")
+crash = open(f"{work}/crash.dom").read()
+if "Centre-of-gravity velocity (crash body)" in crash and "Peak deceleration, CFC 60 (g)" in crash:
+    print("ok crash_columns_used")
+else:
+    print("FAIL crash_columns_used: the c.g. plots do not come from the crash columns, or no crash table")
 PY
 
 # The first screen, as a PNG: its size, and that it is not one colour.
