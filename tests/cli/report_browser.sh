@@ -57,6 +57,8 @@ PY
 expect_refused not_a_folder missing "no such folder" none report missing
 expect_refused no_summary . "no summary.json" none report .
 expect_refused --keep summary.json no_history . "no history.csv" none report .
+expect_refused no_output_directory "command line" "-o: no directory 'nowhere'" none \
+  report "$WORK/drop" -o nowhere/report.html
 mkdir "$WORK/broken"
 echo '{"title": ' >"$WORK/broken/summary.json"
 echo 'time_ms' >"$WORK/broken/history.csv"

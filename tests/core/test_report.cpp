@@ -2,6 +2,7 @@
 // the choice of frames every 10 ms, the sums of a stacked-area plot, and that a title cannot
 // break the page's HTML.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -123,7 +124,8 @@ TEST(Report, StackedAreasAreRunningSums) {
 }
 
 TEST(Report, TitlesAreEscapedAndTheFolderIsChecked) {
-  const auto dir = std::filesystem::temp_directory_path() / "macrocrash-test-report";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("macrocrash-test-report." + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   EXPECT_THROW(report_html(dir.string(), {}), ReportInputError);  // no summary.json

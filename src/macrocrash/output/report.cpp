@@ -266,7 +266,6 @@ std::string plots(const History& h) {
   // Forces: per wall its CFC 60 force where the history has it, as crash tests read it.
   std::vector<Curve> forces;
   for (const auto& w : names_of(h, "wall_", "_force_kN")) {
-    if (w.ends_with("_force_cfc60")) continue;
     const std::string cfc = "wall_" + w + "_force_cfc60_kN";
     if (h.has(cfc))
       forces.push_back({cfc, "wall " + w + " (CFC 60)"});
