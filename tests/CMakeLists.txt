@@ -5,6 +5,7 @@ add_executable(macrocrash_tests
   core/test_occupant_load.cpp
   core/test_units.cpp
   core/test_svg_plot.cpp
+  core/test_report.cpp
   section/test_superfolding.cpp
   section/test_geometry.cpp
   section/test_beam_torsion.cpp
@@ -76,3 +77,9 @@ add_test(NAME cli_crash_pulse
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/crash_pulse.sh $<TARGET_FILE:macrocrash>)
 add_test(NAME cli_interrupt
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:macrocrash>)
+# `macrocrash report` in headless Chromium: no console error, every plot, frame and the 3-D view
+# drawn, the plots that do not apply left out, a screenshot (needs chromium: scripts/setup.sh
+# with MACROCRASH_WITH_BROWSER=1).
+add_test(NAME cli_report_browser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.sh $<TARGET_FILE:macrocrash>
+          ${PROJECT_SOURCE_DIR}/examples)
