@@ -164,4 +164,11 @@ void BM_FrontModule(benchmark::State& state) {
 }
 BENCHMARK(BM_FrontModule)->Unit(benchmark::kMillisecond);
 
+// The mid-size car into the full-width rigid wall at 56 km/h, 120 ms (issue 12 §5: the goal is
+// under 50 ms on one core for about 150 ms simulated).
+void BM_FrontalCrash(benchmark::State& state) {
+  run_example(state, "frontal-crash/full-frontal.yaml");
+}
+BENCHMARK(BM_FrontalCrash)->Unit(benchmark::kMillisecond);
+
 }  // namespace

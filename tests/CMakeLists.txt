@@ -69,6 +69,9 @@ add_test(NAME cli_plot_contract
 add_test(NAME example_front_module
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_front_module.sh $<TARGET_FILE:macrocrash>
           ${PROJECT_SOURCE_DIR}/examples)
+add_test(NAME example_frontal_crash
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_frontal_crash.sh $<TARGET_FILE:macrocrash>
+          ${PROJECT_SOURCE_DIR}/examples)
 add_test(NAME cli_wall_surface
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/wall_surface.sh $<TARGET_FILE:macrocrash>)
 add_test(NAME cli_barrier_outputs

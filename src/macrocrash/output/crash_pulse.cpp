@@ -26,6 +26,7 @@ CrashPulseRecorder::CrashPulseRecorder(const model::Model& m, const solver::Simu
   const bool impact = !sim.walls().empty() || !sim.barriers().empty() || m.output.crash_body_given;
   const double mass =
       master_ >= 0 ? sim.nodes().mass[std::size_t(master_)] : sim.mass_centre().mass;
+  mass_ = mass;
   enabled_ = impact && mass > 0;
 }
 
@@ -59,6 +60,7 @@ void CrashPulseRecorder::observe(const solver::Simulation& sim) {
   }
   end_time_ = t;
   end_velocity_ = v;
+  end_velocity_vector_ = now.velocity;
 }
 
 void CrashPulseRecorder::record(const solver::Simulation& sim) {
@@ -76,6 +78,8 @@ CrashPulse CrashPulseRecorder::result() const {
   p.time_of_dynamic_crush = crush_time_;
   p.time_to_zero_velocity = zero_time_;
   p.rebound_velocity = -end_velocity_ + 0.0;
+  p.mass = mass_;
+  p.end_velocity = end_velocity_vector_;
   const double until = zero_time_.value_or(end_time_);
   const double v_until = zero_time_ ? zero_velocity_ : end_velocity_;
   if (until > 0) p.mean_deceleration = (initial_velocity_ - v_until) / until * kPerMsInG;

@@ -22,6 +22,10 @@ struct CrashPulse {
   double dynamic_crush = 0, time_of_dynamic_crush = 0;
   std::optional<double> time_to_zero_velocity;
   double rebound_velocity = 0;  // -(velocity at the end): positive moving backwards
+  double mass = 0;              // kg, of what the pulse is taken from
+  // At the end, as a vector: with the mass and the initial velocity, the momentum the walls
+  // and barriers took (their impulses are checked against it).
+  solver::Vec3 end_velocity = solver::Vec3::Zero();
   double peak_deceleration = 0, time_of_peak_deceleration = 0;
   std::optional<double> peak_deceleration_cfc60, time_of_peak_deceleration_cfc60;
   double mean_deceleration = 0;
@@ -57,6 +61,8 @@ class CrashPulseRecorder {
   std::optional<double> zero_time_;
   double zero_velocity_ = 0;  // the forward velocity at zero_time_
   double end_time_ = 0, end_velocity_ = 0;
+  double mass_ = 0;
+  solver::Vec3 end_velocity_vector_ = solver::Vec3::Zero();
   std::vector<double> times_;
   std::vector<Motion> rows_;
 };

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Runs examples/frontal-crash (full-frontal.yaml, offset-40.yaml, angled-30.yaml) and checks what
+# issue 12 §5 and the example's README promise, in every load case: energy balance below 1 %,
+# the walls' and barriers' impulse along their normal equal to the momentum the car lost along
+# it (within 1 %; friction takes the rest along the wall), no node through a rigid wall. Full
+# frontal: the pulse within what mid-size sedans show in the 56 km/h full-width test (dynamic
+# crush 550-750 mm, 60-90 ms to zero velocity, CFC 60 peak 30-50 g; a sanity range, not a
+# validation), left and right alike within 1 %. Offset: the struck (right) side's rail takes
+# ten times what the other one does. Angled: the left side, which strikes first, takes more,
+# a hinge of the left rail turns more than 10 degrees, and the cell turns by more than 3 degrees.
+# usage: example_frontal_crash.sh MACROCRASH_BINARY EXAMPLES_DIR
+set -u
+. "$(dirname "$0")/lib.sh"
+require_executable "$1"
+make_work frontal-crash 600
+for case in full-frontal offset-40 angled-30; do
+  if "$1" run "$2/frontal-crash/$case.yaml" -o "$WORK/$case" --quiet; then ok "run_$case"; else fail "run_$case" "exit $?"; fi
+done
+check=$(python3 - "$WORK" <<'PY'
+import glob, json, math, re, sys
+work = sys.argv[1]
+def points(case, only=None):
+    """Every node position of every state (of the nodes `only` lists, when given)."""
+    out = []
+    for f in sorted(glob.glob(f"{work}/{case}/states/*.vtu")):
+        text = open(f).read()
+        block = re.search(r"<Points>.*?<DataArray[^>]*>(.*?)</DataArray>", text, re.S).group(1).split()
+        ids = re.search(r'Name="node_id"[^>]*>(.*?)</DataArray>', text, re.S).group(1).split()
+        out += [tuple(map(float, block[3 * i:3 * i + 3])) for i in range(len(ids))
+                if only is None or int(ids[i]) in only]
+    return out
+# The nodes the offset case's rigid block may meet (offset-40.yaml, walls: block).
+block_nodes = {1, 2, 6, 9, 10, 11, 12, 13, 14, 21, 22, 25, 31, 32, 35, 37, 38, 41, 42, 47, 48, 57,
+               60, 66, 68, 70, 73}
+def dot(a, b): return sum(x * y for x, y in zip(a, b))
+for case, v0, surfaces in [("full-frontal", 56 / 3.6, {"wall": ((1, 0, 0), (0, 0, 0))}),
+                           ("offset-40", 64 / 3.6, {"block": ((1, 0, 0), (-540, 0, 0))}),
+                           ("angled-30", 56 / 3.6, {"wall": ((math.cos(math.pi / 6), -0.5, 0), (0, 620, 0))})]:
+    s = json.load(open(f"{work}/{case}/summary.json"))
+    p = []
+    if s["status"] != "completed": p.append(f"status {s['status']}")
+    if s["max_energy_balance_error"] >= 0.01: p.append(f"energy balance {s['max_energy_balance_error']:.4f}")
+    c = s["crash"]
+    M, ve = c["mass_kg"], c["end_velocity_m_per_s"]
+    dP = [M * (ve[0] + v0), M * ve[1], M * ve[2]]  # N s; the car started at (-v0, 0, 0)
+    n = list(surfaces.values())[0][0]
+    impulse = sum(w["impulse_N_s"] for w in s["walls"].values()) + sum(b["impulse_N_s"] for b in s["barriers"].values())
+    if abs(impulse / dot(dP, n) - 1) > 0.01:
+        p.append(f"impulse {impulse:.0f} N s against the momentum change along the normal {dot(dP, n):.0f} N s")
+    for name, (normal, point) in surfaces.items():
+        only = block_nodes if case == "offset-40" else None
+        deepest = min(dot([a - b for a, b in zip(q, point)], normal) for q in points(case, only))
+        if deepest < -0.5: p.append(f"a node {-deepest:.1f} mm through {name}")
+    parts = {k: v["energy_J"] for k, v in s["parts"].items()}
+    if case == "full-frontal":
+        if not 550 <= c["dynamic_crush_mm"] <= 750: p.append(f"dynamic crush {c['dynamic_crush_mm']:.0f} mm")
+        t0 = c["time_to_zero_velocity_ms"]
+        if t0 is None or not 60 <= t0 <= 90: p.append(f"time to zero velocity {t0}")
+        if not 30 <= c["peak_deceleration_cfc60_g"] <= 50: p.append(f"CFC 60 peak {c['peak_deceleration_cfc60_g']:.1f} g")
+        for a, b in [("front_rail_left", "front_rail_right"), ("crash_box_left", "crash_box_right")]:
+            if abs(parts[a] / parts[b] - 1) > 0.01: p.append(f"{a} {parts[a]:.0f} J, {b} {parts[b]:.0f} J")
+    if case == "offset-40":
+        # The rigid block behind the barrier: the struck side's nodes stay in front of its face.
+        if parts["front_rail_right"] < 10 * parts["front_rail_left"]:
+            p.append(f"struck rail {parts['front_rail_right']:.0f} J, other {parts['front_rail_left']:.0f} J")
+    if case == "angled-30":
+        if parts["front_rail_left"] <= parts["front_rail_right"] or parts["crash_box_left"] <= parts["crash_box_right"]:
+            p.append(f"left side did not take more: {parts}")
+        if max(s["elements"][e]["max_bending_rotation_deg"] for e in ["10", "11", "12"]) < 10:
+            p.append("no hinge of the left rail turned 10 degrees")
+        a, b = s["nodes"]["13"]["displacement_mm"], s["nodes"]["19"]["displacement_mm"]
+        yaw = math.degrees(math.atan2(b[0] - a[0], 900 + b[1] - a[1]))
+        if abs(yaw) < 3: p.append(f"the cell turned {yaw:.1f} degrees")
+    print(f"{case} " + ("ok" if not p else "; ".join(p)))
+PY
+)
+while read -r name verdict; do
+  if [ "$verdict" = ok ]; then ok "$name"; else fail "$name" "$verdict"; fi
+done <<<"$check"
+finish
