@@ -32,21 +32,21 @@ sections:
   rail: {shape: hat, width: 90 mm, height: 110 mm, flange: 20 mm, thickness: 2.5 mm, plate_thickness: 2.0 mm, spotweld_pitch: 25 mm, material: hsla}
   # The kick-down is reinforced so that the rail folds ahead of it.
   rail_kick: {shape: hat, width: 90 mm, height: 110 mm, flange: 20 mm, thickness: 3.0 mm, plate_thickness: 2.5 mm, spotweld_pitch: 25 mm, material: hsla}
-  floor_rail: {shape: hat, width: 80 mm, height: 60 mm, flange: 20 mm, thickness: 1.8 mm, plate_thickness: 0.8 mm, spotweld_pitch: 40 mm, material: hsla}
+  floor_rail: {shape: hat, width: 80 mm, height: 60 mm, flange: 20 mm, thickness: 1.8 mm, plate_thickness: 0.8 mm, spotweld_pitch: 20 mm, material: hsla}
   apron: {shape: rectangle, width: 70 mm, height: 70 mm, thickness: 1.2 mm, material: hsla}
   radiator_support: {shape: rectangle, width: 50 mm, height: 50 mm, thickness: 1.2 mm, material: mild}
   subframe: {shape: rectangle, width: 70 mm, height: 60 mm, thickness: 1.4 mm, material: hsla}
   sill: {shape: double_hat, width: 100 mm, height: 150 mm, flange: 20 mm, thickness: 2.0 mm, spotweld_pitch: 40 mm, material: hsla}
   hinge_pillar: {shape: rectangle, width: 120 mm, height: 100 mm, thickness: 2.0 mm, material: hsla}
   a_pillar: {shape: rectangle, width: 70 mm, height: 60 mm, thickness: 1.8 mm, material: boron}
-  b_pillar: {shape: hat, width: 120 mm, height: 60 mm, flange: 20 mm, thickness: 1.8 mm, plate_thickness: 1.0 mm, spotweld_pitch: 40 mm, material: boron}
+  b_pillar: {shape: hat, width: 120 mm, height: 60 mm, flange: 20 mm, thickness: 1.8 mm, plate_thickness: 1.0 mm, spotweld_pitch: 20 mm, material: boron}
   roof_rail: {shape: rectangle, width: 60 mm, height: 50 mm, thickness: 1.5 mm, material: hsla}
   cross_member: {shape: rectangle, width: 80 mm, height: 60 mm, thickness: 1.5 mm, material: mild}
   # The dash cross member stands for the dash panel, the cowl and the lower dash cross member
   # that stop the engine: a closed box 120 x 150 mm of 2.5 mm boron steel.
   dash_cross: {shape: rectangle, width: 120 mm, height: 150 mm, thickness: 2.5 mm, material: boron}
-  tunnel: {shape: hat, width: 160 mm, height: 120 mm, flange: 20 mm, thickness: 1.5 mm, plate_thickness: 0.8 mm, spotweld_pitch: 40 mm, material: mild}
-  rear_rail: {shape: hat, width: 80 mm, height: 100 mm, flange: 20 mm, thickness: 1.6 mm, plate_thickness: 1.0 mm, spotweld_pitch: 30 mm, material: hsla}
+  tunnel: {shape: hat, width: 160 mm, height: 120 mm, flange: 20 mm, thickness: 1.5 mm, plate_thickness: 0.8 mm, spotweld_pitch: 20 mm, material: mild}
+  rear_rail: {shape: hat, width: 80 mm, height: 100 mm, flange: 20 mm, thickness: 1.6 mm, plate_thickness: 1.0 mm, spotweld_pitch: 25 mm, material: hsla}
   c_pillar: {shape: rectangle, width: 80 mm, height: 60 mm, thickness: 1.5 mm, material: hsla}
 nodes:
   # bumper beam, centre line x = 40 (front face 10 mm behind the wall), 450 mm above the ground
@@ -266,4 +266,4 @@ parts:
 initial_velocity: [{nodes: all, velocity: [-56 km/h, 0, 0]}]
 walls: [{name: wall, point: [0, 620, 0], normal: [0.8660254, -0.5, 0], surface: sections, friction: 0.3}]
 control: {end_time: 55 ms, rotational_mass_scaling: true}
-output: {nodes: [2, 3, 13, 19], elements: all, history_interval: 0.1 ms, state_interval: 5 ms}
+output: {nodes: [2, 3, 13, 19], elements: [4, 5, 6, 7, 8, 9, 10, 11, 12, 13], history_interval: 0.1 ms, state_interval: 5 ms}
