@@ -248,7 +248,7 @@ rigid_bodies:
     contact:
       box: {centre: [650, 0, 500], half_sizes: [200, 280, 200]}
       crush: [[0, 0], [10 mm, 60 kN], [60 mm, 80 kN], [90 mm, 600 kN]]
-      stiffness: 300 kN/mm
+      stiffness: 100 kN/mm
 parts:
   bumper: [1, 2, 3]
   crash_box_right: [4]
@@ -265,5 +265,5 @@ parts:
 # bumper's front face, so the left side strikes first; friction 0.3 as on the full-width wall.
 initial_velocity: [{nodes: all, velocity: [-56 km/h, 0, 0]}]
 walls: [{name: wall, point: [0, 620, 0], normal: [0.8660254, -0.5, 0], surface: sections, friction: 0.3}]
-control: {end_time: 55 ms, rotational_mass_scaling: true}
+control: {end_time: 150 ms, rotational_mass_scaling: true}
 output: {nodes: [2, 3, 13, 19], elements: [4, 5, 6, 7, 8, 9, 10, 11, 12, 13], history_interval: 0.1 ms, state_interval: 5 ms}

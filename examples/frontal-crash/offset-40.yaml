@@ -248,7 +248,7 @@ rigid_bodies:
     contact:
       box: {centre: [650, 0, 500], half_sizes: [200, 280, 200]}
       crush: [[0, 0], [10 mm, 60 kN], [60 mm, 80 kN], [90 mm, 600 kN]]
-      stiffness: 300 kN/mm
+      stiffness: 100 kN/mm
 parts:
   bumper: [1, 2, 3]
   crash_box_right: [4]
@@ -274,7 +274,7 @@ barriers:
     width: 1000 mm
     height: 650 mm
     depth: 450 mm
-    cell_size: 25 mm
+    cell_size: 50 mm
     plateau_stress: 0.342 MPa
     modulus: 30 MPa
     densification_strain: 0.8
@@ -282,5 +282,5 @@ barriers:
 # The barrier is fixed to a rigid block: its face, 540 mm behind the bumper element's, stops
 # what crushes through the honeycomb; only the struck side (y < -180) reaches it.
 walls: [{name: block, point: [-540, 0, 0], normal: [1, 0, 0], surface: sections, friction: 0.3, nodes: [1, 2, 6, 9, 10, 11, 12, 13, 14, 21, 22, 25, 31, 32, 35, 37, 38, 41, 42, 47, 48, 57, 60, 66, 68, 70, 73]}]
-control: {end_time: 110 ms, rotational_mass_scaling: true}
+control: {end_time: 150 ms, rotational_mass_scaling: true}
 output: {nodes: [2, 3, 13, 19], elements: [4, 5, 6, 7, 8, 9, 10, 11, 12, 13], history_interval: 0.1 ms, state_interval: 5 ms}

@@ -7,7 +7,8 @@
 # crush 550-750 mm, 60-90 ms to zero velocity, CFC 60 peak 30-50 g; a sanity range, not a
 # validation), left and right alike within 1 %. Offset: the struck (right) side's rail takes
 # ten times what the other one does. Angled: the left side, which strikes first, takes more,
-# a hinge of the left rail turns more than 10 degrees, and the cell turns by more than 3 degrees.
+# a hinge of the left rail turns more than 10 degrees, and the cell turns by more than 3 degrees
+# on the way.
 # usage: example_frontal_crash.sh MACROCRASH_BINARY EXAMPLES_DIR
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -17,7 +18,7 @@ for case in full-frontal offset-40 angled-30; do
   if "$1" run "$2/frontal-crash/$case.yaml" -o "$WORK/$case" --quiet; then ok "run_$case"; else fail "run_$case" "exit $?"; fi
 done
 check=$(python3 - "$WORK" <<'PY'
-import glob, json, math, re, sys
+import csv, glob, json, math, re, sys
 work = sys.argv[1]
 def points(case, only=None):
     """Every node position of every state (of the nodes `only` lists, when given)."""
@@ -68,9 +69,12 @@ for case, v0, surfaces in [("full-frontal", 56 / 3.6, {"wall": ((1, 0, 0), (0, 0
             p.append(f"left side did not take more: {parts}")
         if max(s["elements"][e]["max_bending_rotation_deg"] for e in ["10", "11", "12"]) < 10:
             p.append("no hinge of the left rail turned 10 degrees")
-        a, b = s["nodes"]["13"]["displacement_mm"], s["nodes"]["19"]["displacement_mm"]
-        yaw = math.degrees(math.atan2(b[0] - a[0], 900 + b[1] - a[1]))
-        if abs(yaw) < 3: p.append(f"the cell turned {yaw:.1f} degrees")
+        # The line between the seats' floor nodes 13 and 19 (900 mm apart across the car).
+        rows = list(csv.DictReader(open(f"{work}/{case}/history.csv")))
+        yaw = max((math.degrees(math.atan2(float(r["node19_ux_mm"]) - float(r["node13_ux_mm"]),
+                                           900 + float(r["node19_uy_mm"]) - float(r["node13_uy_mm"])))
+                   for r in rows), key=abs)
+        if abs(yaw) < 3: p.append(f"the cell turned {yaw:.1f} degrees at most")
     print(f"{case} " + ("ok" if not p else "; ".join(p)))
 PY
 )

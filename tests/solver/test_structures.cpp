@@ -14,6 +14,7 @@
 #include "macrocrash/section/analysis.hpp"
 #include "macrocrash/solver/simulation.hpp"
 #include "model_text.hpp"
+#include "run_to.hpp"
 
 namespace macrocrash {
 namespace {
@@ -205,6 +206,39 @@ TEST(CompactedSuperBeam, TheStepFollowsItsChordAsItIsCrushedShort) {
   EXPECT_GT(dt0, stable(L));  // the first step would not do
   EXPECT_LE(sim.dt(), 0.9 * stable(L) * (1 + 1e-9));
   EXPECT_GE(sim.dt(), 0.9 * 0.85 * stable(L));
+}
+
+TEST(CorotationalBeam, StoresTheWorkOfAnEndTurnedFarAboutASkewAxis) {
+  // An elastic 10 x 10 mm steel bar, 100 mm, clamped at one end; the other end held in place and
+  // turned at (0.03, 0.05, 0.02) rad/ms for 29 ms (a ramp of 1 ms each way): 100 degrees about
+  // an axis off every section axis, twisting and bending at once. An elastic element stores all
+  // the work its end moments do (conservation), exactly up to round-off at any rotation: with the
+  // local rotations read as the logarithm of the relative rotation, 1.9 % of it was missing.
+  // About y alone it is the closed form 2 EI theta^2 / L (end moment 4 EI / L theta, the chord
+  // fixed): EI = 210 x 10^4 / 12 kN mm^2, theta = 0.05 x 29 = 1.45 rad: 7,358.75 J.
+  for (const char* angular : {"[0.03, 0.05, 0.02]", "[0, 0.05, 0]"}) {
+    const model::Model m = testing::model_from(
+        std::string("materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 "
+                    "MPa}}\n"
+                    "sections: {bar: {shape: solid_rectangle, width: 10, height: 10, material: "
+                    "steel}}\n"
+                    "nodes: {1: [0, 0, 0], 2: [100, 0, 0]}\n"
+                    "elements: [{type: beam, nodes: [1, 2], section: bar, plastic: false}]\n"
+                    "fixed: [{nodes: [1], dofs: all}]\n"
+                    "prescribed: [{nodes: [2], velocity: [0, 0, 0], angular: ") +
+            angular +
+            ", curve: [[0, 0], [1, 1], [29, 1], [30, 0]]}]\n"
+            "control: {end_time: 32 ms}\n",
+        "skew_turn");
+    Simulation sim(m);
+    const double worst = testing::run_to(sim, 32);
+    const solver::Energies e = sim.energies();
+    EXPECT_LT(worst, 1e-6) << angular;
+    EXPECT_NEAR(e.internal / e.external_work, 1.0, 1e-6) << angular;
+    if (std::string(angular) == "[0, 0.05, 0]") {
+      EXPECT_NEAR(e.internal, 2 * 210 * 1e4 / 12 * 1.45 * 1.45 / 100, 0.01);
+    }
+  }
 }
 
 }  // namespace

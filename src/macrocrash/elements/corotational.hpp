@@ -60,9 +60,18 @@ inline solver::Vec3 quaternion_log(const Eigen::Quaterniond& q) {
   return (2 * std::atan2(n, w) / n) * v;
 }
 
+// The end sections' rotations relative to the element frame, accumulated step by step (see
+// corotational_frame): the last relative rotations and the totals.
+struct LocalRotations {
+  Eigen::Quaterniond a = Eigen::Quaterniond::Identity(), b = Eigen::Quaterniond::Identity();
+  solver::Vec3 theta_a = solver::Vec3::Zero(), theta_b = solver::Vec3::Zero();
+  bool started = false;
+};
+
 inline CorotationalFrame corotational_frame(const solver::NodeStore& nodes,
                                             const solver::Interface& ia,
-                                            const solver::Interface& ib, double L) {
+                                            const solver::Interface& ib, double L,
+                                            LocalRotations& rot) {
   using solver::Mat3;
   using solver::Vec3;
   const Mat3& Ra = nodes.R[ia.node];
@@ -84,7 +93,25 @@ inline CorotationalFrame corotational_frame(const solver::NodeStore& nodes,
   align.normalize();
   const Eigen::Quaterniond qE = align * mean;
   f.E = qE.toRotationMatrix();
-  const Vec3 ta = quaternion_log(qE.conjugate() * qa), tb = quaternion_log(qE.conjugate() * qb);
+  // The end rotations relative to the frame are accumulated from their step increments (the
+  // left increments Q_n Q_{n-1}^T, in the frame's axes) rather than read as the logarithm of
+  // the relative rotation: the nodal moments of corotational_forces, the frame's moments on
+  // the nodes, are work-conjugate to those increments at any rotation, while the logarithm's
+  // variation differs from them by its tangent operator (1.9 % of the work of an elastic beam
+  // end turned 100 degrees about a skew axis went missing, and the logarithm jumps at pi).
+  // docs/derivations.md §8, "Finite local rotations".
+  const Eigen::Quaterniond ra = qE.conjugate() * qa, rb = qE.conjugate() * qb;
+  if (!rot.started) {
+    rot.theta_a = quaternion_log(ra);
+    rot.theta_b = quaternion_log(rb);
+    rot.started = true;
+  } else {
+    rot.theta_a += quaternion_log(ra * rot.a.conjugate());
+    rot.theta_b += quaternion_log(rb * rot.b.conjugate());
+  }
+  rot.a = ra;
+  rot.b = rb;
+  const Vec3 &ta = rot.theta_a, &tb = rot.theta_b;
   f.e << (f.length * f.length - L * L) / (f.length + L), tb.x() - ta.x(), ta.y(), tb.y(), ta.z(),
       tb.z();
   return f;
@@ -193,9 +220,11 @@ class CorotationalGroup : public solver::ElementGroup {
     length0.push_back(length);
     props.push_back(p);
     state.emplace_back();
+    local_rotations.emplace_back();
   }
 
   std::vector<double> length0;
+  std::vector<LocalRotations> local_rotations;
   std::vector<Properties> props;
   std::vector<State> state;
 };
