@@ -9,6 +9,7 @@
 # ten times what the other one does. Angled: the left side, which strikes first, takes more,
 # a hinge of the left rail turns more than 10 degrees, and the cell turns by more than 3 degrees
 # on the way.
+# The full-frontal run with --threads 2 gives the same history to the last bit.
 # usage: example_frontal_crash.sh MACROCRASH_BINARY EXAMPLES_DIR
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -17,6 +18,9 @@ make_work frontal-crash 600
 for case in full-frontal offset-40 angled-30; do
   if "$1" run "$2/frontal-crash/$case.yaml" -o "$WORK/$case" --quiet; then ok "run_$case"; else fail "run_$case" "exit $?"; fi
 done
+# Two threads give the same run to the last bit (issue 12 §5).
+"$1" run "$2/frontal-crash/full-frontal.yaml" -o "$WORK/two-threads" --quiet --threads 2
+if cmp -s "$WORK/full-frontal/history.csv" "$WORK/two-threads/history.csv"; then ok threads_bit_identical; else fail threads_bit_identical "history.csv differs with --threads 2"; fi
 check=$(python3 - "$WORK" <<'PY'
 import csv, glob, json, math, re, sys
 work = sys.argv[1]
