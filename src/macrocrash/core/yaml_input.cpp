@@ -68,13 +68,18 @@ YAML::Node load_file(const std::string& path) {
   }
 }
 
+const std::string& Reader::file_of(const std::string& key) const {
+  const auto it = file_of_.find(key.substr(0, key.find_first_of(".[")));
+  return it == file_of_.end() ? file_ : it->second;
+}
+
 void Reader::fail(const YAML::Node& at, const std::string& key, const std::string& message) const {
   int line = 0, col = 0;
   if (at.IsDefined() && at.Mark().line >= 0) {
     line = at.Mark().line + 1;
     col = at.Mark().column + 1;
   }
-  throw InputError{file_, line, col, key, message};
+  throw InputError{file_of(key), line, col, key, message};
 }
 
 void Reader::reject_duplicate_keys(const YAML::Node& node, const std::string& key) const {

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,6 +26,13 @@ class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
   const std::string& file() const { return file_; }
+  // A top-level key that came from another file (a model's `include`): errors under it name
+  // that file.
+  void set_file_of(const std::string& top_key, std::string file) {
+    file_of_[top_key] = std::move(file);
+  }
+  // The file that holds a key path (`sections.rail.width`, `members[3]`).
+  const std::string& file_of(const std::string& key) const;
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
                          const std::string& message) const;
@@ -48,6 +56,7 @@ class Reader {
 
  private:
   std::string file_;
+  std::map<std::string, std::string> file_of_;
 };
 
 }  // namespace macrocrash::yaml_input

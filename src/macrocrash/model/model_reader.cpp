@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "macrocrash/core/yaml_input.hpp"
@@ -23,13 +24,50 @@ class ModelReader {
  public:
   ModelReader(const std::string& path) : in_(path), root_(yaml_input::load_file(path)) {
     model_.file = path;
+    read_include(path);
+  }
+
+  // `include: FILE` (relative to the including file): the included file's top-level keys join
+  // this one's, so that one vehicle serves several load cases. A key may be given in only one
+  // of the two, and an included file includes nothing itself; errors name the file that holds
+  // the key.
+  void read_include(const std::string& path) {
+    const YAML::Node inc = root_["include"];
+    if (!inc) return;
+    in_.reject_duplicate_keys(root_, "");
+    const std::string name = in_.string(inc, "include");
+    const std::filesystem::path included =
+        std::filesystem::path(path).parent_path() / std::filesystem::path(name);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(included, ec))
+      in_.fail(inc, "include", "no file '" + included.string() + "'");
+    const YAML::Node base = yaml_input::load_file(included.string());
+    yaml_input::Reader base_in(included.string());
+    base_in.reject_duplicate_keys(base, "");
+    YAML::Node merged(YAML::NodeType::Map);
+    for (const auto& kv : root_) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == "include") continue;
+      if (base[key])
+        in_.fail(kv.first, key,
+                 "also given in the included file '" + included.string() +
+                     "': a key belongs to one of the two");
+      merged[key] = kv.second;
+    }
+    for (const auto& kv : base) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == "include") base_in.fail(kv.first, key, "an included file cannot include another");
+      merged[key] = kv.second;
+      in_.set_file_of(key, included.string());
+    }
+    root_ = merged;
   }
 
   Model read() {
     in_.expect_map(root_, "",
                    {"title", "materials", "sections", "nodes", "members", "elements",
                     "rigid_bodies", "fixed", "loads", "prescribed", "initial_velocity", "walls",
-                    "gravity", "control", "output", "parts", "joints", "barriers"});
+                    "gravity", "control", "output", "parts", "joints", "barriers", "include"});
     if (root_["title"]) model_.title = in_.string(root_["title"], "title");
     read_materials();
     read_sections();
