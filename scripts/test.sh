@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds the release and the ASan+UBSan configurations and runs the
-# whole test suite in both. This is the README's test command and what CI runs.
+# whole test suite in both (the whole-vehicle example, two minutes under the sanitizers, in the
+# release pass only). This is the README's test command and what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # The VTK reader test needs python3-vtk9, the report's browser test chromium.
