@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -143,6 +144,49 @@ TEST(Report, TitlesAreEscapedAndTheFolderIsChecked) {
   EXPECT_NE(html.find("data-plot=\"energy\""), std::string::npos);
   EXPECT_EQ(html.find("data-plot=\"part_energy\""), std::string::npos);
   EXPECT_NE(html.find("libjs-three"), std::string::npos);  // no three.js given: says so
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Report, DrawsTheWallsAndBarriersInTheFrames) {
+  // A wall at x = 0 facing +x and a barrier's block behind a face at x = -90 (450 mm deep, a
+  // 90 mm bumper in front): in both frames the wall's trace is a line of constant x (its normal
+  // is along x, the views' first axis), and the block with its bumper is three layers of four
+  // corners joined by 4 + 4 + 4 edges on the layers and 4 + 4 between them, 20 in all.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("macrocrash-test-report-walls." + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "states");
+  std::ofstream(dir / "summary.json") << R"({"title": "walls", "status": "completed",
+      "walls": {"wall": {"point_mm": [0, 0, 0], "normal": [1, 0, 0],
+                         "velocity_m_per_s": [0, 0, 0]}},
+      "barriers": {"odb": {"point_mm": [-90, 0, 0], "normal": [1, 0, 0], "up": [0, 0, 1],
+                           "width_mm": 1000, "height_mm": 600, "depth_mm": 450,
+                           "bumper_depth_mm": 90}}})";
+  std::ofstream(dir / "history.csv") << "time_ms,kinetic_J,internal_J\n0,10,0\n1,4,6\n";
+  std::ofstream(dir / "states" / "state_0000.vtu") << kVtu;
+  std::ofstream(dir / "states.pvd")
+      << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n"
+         "<DataSet timestep=\"0\" file=\"states/state_0000.vtu\"/>\n</Collection>\n</VTKFile>\n";
+  const std::string html = report_html(dir.string(), {});
+  auto paths = [&](const std::string& cls) {
+    std::vector<std::string> out;
+    for (std::size_t at = html.find("class=\"" + cls + "\" d=\""); at != std::string::npos;
+         at = html.find("class=\"" + cls + "\" d=\"", at + 1)) {
+      const std::size_t from = html.find("d=\"", at) + 3;
+      out.push_back(html.substr(from, html.find('"', from) - from));
+    }
+    return out;
+  };
+  const auto walls = paths("wall"), barriers = paths("barrier");
+  ASSERT_EQ(walls.size(), 2u);  // top and side view
+  ASSERT_EQ(barriers.size(), 2u);
+  for (const std::string& d : walls) {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    ASSERT_EQ(std::sscanf(d.c_str(), "M%lf %lfL%lf %lf", &x0, &y0, &x1, &y1), 4) << d;
+    EXPECT_NEAR(x0, x1, 0.11) << d;  // coordinates are written to 0.1 px
+    EXPECT_GT(std::abs(y1 - y0), 1000.0) << d;
+  }
+  for (const std::string& d : barriers) EXPECT_EQ(std::count(d.begin(), d.end(), 'M'), 20) << d;
   std::filesystem::remove_all(dir);
 }
 

@@ -326,10 +326,76 @@ struct Box {
                   -std::numeric_limits<double>::infinity()};
 };
 
+// A rigid wall (an infinite plane, moving with its velocity) or a barrier's block (a box behind
+// its face, with the bumper layer in front), from summary.json, drawn behind the members.
+struct Obstacle {
+  bool wall = true;
+  std::array<double, 3> point{}, normal{1, 0, 0}, up{0, 0, 1}, velocity{};
+  double width = 0, height = 0, depth = 0, bumper_depth = 0;
+};
+
+std::optional<std::array<double, 3>> vec3_of(const json& j, const char* key) {
+  if (!j.contains(key) || !j[key].is_array() || j[key].size() != 3) return std::nullopt;
+  std::array<double, 3> v{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!j[key][i].is_number()) return std::nullopt;
+    v[i] = j[key][i].get<double>();
+  }
+  return v;
+}
+
+// The walls and barriers whose geometry the summary gives (older results folders have none).
+std::vector<Obstacle> obstacles_of(const json& summary) {
+  std::vector<Obstacle> out;
+  for (const char* group : {"walls", "barriers"}) {
+    if (!summary.contains(group) || !summary[group].is_object()) continue;
+    for (const auto& [name, j] : summary[group].items()) {
+      const auto point = vec3_of(j, "point_mm"), normal = vec3_of(j, "normal");
+      if (!point || !normal) continue;
+      Obstacle o;
+      o.wall = std::string(group) == "walls";
+      o.point = *point;
+      o.normal = *normal;
+      if (const auto v = vec3_of(j, "velocity_m_per_s")) o.velocity = *v;
+      if (!o.wall) {
+        const auto up = vec3_of(j, "up");
+        if (!up) continue;
+        o.up = *up;
+        o.width = j.value("width_mm", 0.0);
+        o.height = j.value("height_mm", 0.0);
+        o.depth = j.value("depth_mm", 0.0);
+        o.bumper_depth = j.value("bumper_depth_mm", 0.0);
+      }
+      out.push_back(o);
+    }
+  }
+  return out;
+}
+
+std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// The corners of a barrier's block and bumper: the face at the point, the back `depth` behind
+// it, the bumper's front `bumper_depth` before it (corner k: bits across, up, layer).
+std::vector<std::array<double, 3>> block_corners(const Obstacle& o) {
+  const std::array<double, 3> across = cross(o.up, o.normal);
+  std::vector<std::array<double, 3>> c;
+  for (double along : {o.bumper_depth, 0.0, -o.depth})
+    for (int k = 0; k < 4; ++k) {
+      const double a = (k & 1 ? 0.5 : -0.5) * o.width, u = (k & 2 ? 0.5 : -0.5) * o.height;
+      c.push_back({o.point[0] + a * across[0] + u * o.up[0] + along * o.normal[0],
+                   o.point[1] + a * across[1] + u * o.up[1] + along * o.normal[1],
+                   o.point[2] + a * across[2] + u * o.up[2] + along * o.normal[2]});
+    }
+  return c;
+}
+
 // One projection of a state: its members as one path, at `scale` px per mm inside the box's
 // (u, v) extent; v up.
 std::string view_svg(const VtuState& s, const Box& box, int u, int v, double scale,
-                     const char* u_name, const char* v_name, const char* css) {
+                     const char* u_name, const char* v_name, const char* css,
+                     const std::vector<Obstacle>& obstacles, double time_ms) {
   constexpr double pad = 14;
   // (At least wide enough for the axis names: a tube seen end-on is a dot.)
   const double width = std::max(80.0, (box.hi[u] - box.lo[u]) * scale + 2 * pad);
@@ -342,16 +408,62 @@ std::string view_svg(const VtuState& s, const Box& box, int u, int v, double sca
   for (const auto& [a, b] : s.segments)
     d += fmt::format("M{:.1f} {:.1f}L{:.1f} {:.1f}", px(s.points[a]), py(s.points[a]),
                      px(s.points[b]), py(s.points[b]));
+  // Walls: the plane's trace in the view at the middle of the hidden axis, as a long line the
+  // view clips; barriers: the edges of their block and bumper.
+  std::string walls, blocks;
+  const int w = 3 - u - v;
+  for (const Obstacle& o : obstacles) {
+    if (o.wall) {
+      const double a = o.normal[std::size_t(u)], b = o.normal[std::size_t(v)];
+      if (std::hypot(a, b) < 1e-6) continue;  // a plane seen flat-on shows no trace
+      std::array<double, 3> p0 = o.point;
+      for (int i = 0; i < 3; ++i) p0[std::size_t(i)] += time_ms * o.velocity[std::size_t(i)];
+      const double cu = 0.5 * (box.lo[u] + box.hi[u]), cv = 0.5 * (box.lo[v] + box.hi[v]);
+      const double cw = 0.5 * (box.lo[w] + box.hi[w]);
+      const double off = a * (cu - p0[std::size_t(u)]) + b * (cv - p0[std::size_t(v)]) +
+                         o.normal[std::size_t(w)] * (cw - p0[std::size_t(w)]);
+      const double n2 = a * a + b * b, n = std::sqrt(n2), L = 1e5;
+      std::array<double, 3> q{}, e{};
+      q[std::size_t(u)] = cu - off * a / n2 - L * b / n;
+      q[std::size_t(v)] = cv - off * b / n2 + L * a / n;
+      e[std::size_t(u)] = cu - off * a / n2 + L * b / n;
+      e[std::size_t(v)] = cv - off * b / n2 - L * a / n;
+      walls += fmt::format("M{:.1f} {:.1f}L{:.1f} {:.1f}", px(q), py(q), px(e), py(e));
+    } else {
+      const auto c = block_corners(o);
+      for (std::size_t i = 0; i < c.size(); ++i)
+        for (std::size_t j = i + 1; j < c.size(); ++j) {
+          // Edges join corners that differ in one bit of (across, up) on a layer, or the same
+          // corner on neighbouring layers.
+          const bool same_layer = i / 4 == j / 4, next_layer = j / 4 == i / 4 + 1;
+          const std::size_t bits = (i % 4) ^ (j % 4);
+          if ((same_layer && (bits == 1 || bits == 2)) || (next_layer && bits == 0))
+            blocks +=
+                fmt::format("M{:.1f} {:.1f}L{:.1f} {:.1f}", px(c[i]), py(c[i]), px(c[j]), py(c[j]));
+        }
+    }
+  }
+  std::string behind;
+  if (!walls.empty())
+    behind += fmt::format(
+        "<path class=\"wall\" d=\"{}\" fill=\"none\" stroke=\"#777\" stroke-width=\"3\"/>", walls);
+  if (!blocks.empty())
+    behind += fmt::format(
+        "<path class=\"barrier\" d=\"{}\" fill=\"none\" stroke=\"#b07020\" "
+        "stroke-width=\"1.2\"/>",
+        blocks);
   return fmt::format(
       "<svg class=\"{0}\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{1:.0f}\" "
       "height=\"{2:.0f}\" viewBox=\"0 0 {1:.0f} {2:.0f}\"><rect width=\"{1:.0f}\" "
-      "height=\"{2:.0f}\" fill=\"white\" stroke=\"#ccc\"/><path d=\"{3}\" fill=\"none\" "
+      "height=\"{2:.0f}\" fill=\"white\" stroke=\"#ccc\"/>{7}<path class=\"members\" "
+      "d=\"{3}\" fill=\"none\" "
       "stroke=\"#1f4e9c\" stroke-width=\"2.5\" stroke-linecap=\"round\"/><text x=\"4\" "
       "y=\"{4:.0f}\" font-size=\"10\" fill=\"#666\">{5} →, {6} ↑</text></svg>",
-      css, width, height, d, height - 3, u_name, v_name);
+      css, width, height, d, height - 3, u_name, v_name, behind);
 }
 
-std::string frames_section(const std::vector<LoadedState>& states) {
+std::string frames_section(const std::vector<LoadedState>& states,
+                           const std::vector<Obstacle>& obstacles) {
   std::string s = "<section id=\"frames\">\n<h2>Deformed structure every 10 ms</h2>\n";
   if (states.empty()) return s + "<p>This folder has no states (states.pvd).</p>\n</section>\n";
   std::vector<double> times;
@@ -360,12 +472,18 @@ std::string frames_section(const std::vector<LoadedState>& states) {
   // One scale for every frame and both views, from the extent of all the frames drawn, so
   // that the frames compare at a glance; a flat extent gets a sliver of the largest one.
   Box box;
+  auto extend = [&](const std::array<double, 3>& p) {
+    for (int i = 0; i < 3; ++i) {
+      box.lo[i] = std::min(box.lo[i], p[std::size_t(i)]);
+      box.hi[i] = std::max(box.hi[i], p[std::size_t(i)]);
+    }
+  };
   for (std::size_t k : picked)
-    for (const auto& p : states[k].state.points)
-      for (int i = 0; i < 3; ++i) {
-        box.lo[i] = std::min(box.lo[i], p[i]);
-        box.hi[i] = std::max(box.hi[i], p[i]);
-      }
+    for (const auto& p : states[k].state.points) extend(p);
+  // A barrier's block in full (walls are planes: they are drawn where the members are).
+  for (const Obstacle& o : obstacles)
+    if (!o.wall)
+      for (const auto& c : block_corners(o)) extend(c);
   double largest = 0;
   for (int i = 0; i < 3; ++i)
     if (box.hi[i] >= box.lo[i]) largest = std::max(largest, box.hi[i] - box.lo[i]);
@@ -380,15 +498,17 @@ std::string frames_section(const std::vector<LoadedState>& states) {
   const double scale =
       std::min({kViewWidth / (box.hi[0] - box.lo[0]), kViewHeight / (box.hi[1] - box.lo[1]),
                 kViewHeight / (box.hi[2] - box.lo[2])});
-  s += "<p>The states nearest to every 10 ms, from the top (x–y) and from the side (x–z), all "
-       "at one scale.</p>\n<div class=\"frames\">\n";
+  s +=
+      "<p>The states nearest to every 10 ms, from the top (x–y) and from the side (x–z), all "
+      "at one scale; rigid walls in grey, barriers' blocks in brown.</p>\n<div class=\"frames\">\n";
   for (std::size_t k : picked) {
     const auto& st = states[k];
     s += fmt::format(
         "<div class=\"frame\" data-time=\"{:.6g}\"><h3>t = {:.1f} ms</h3>\n<div "
         "class=\"views\">{}{}</div></div>\n",
-        st.time_ms, st.time_ms, view_svg(st.state, box, 0, 1, scale, "x", "y", "frame-top"),
-        view_svg(st.state, box, 0, 2, scale, "x", "z", "frame-side"));
+        st.time_ms, st.time_ms,
+        view_svg(st.state, box, 0, 1, scale, "x", "y", "frame-top", obstacles, st.time_ms),
+        view_svg(st.state, box, 0, 2, scale, "x", "z", "frame-side", obstacles, st.time_ms));
   }
   return s + "</div>\n</section>\n";
 }
@@ -572,7 +692,7 @@ window.addEventListener('load', function () {
     });
     document.querySelectorAll('.frame').forEach(function (f) {
       var views = [];
-      f.querySelectorAll('svg path').forEach(function (p) { views.push((p.getAttribute('d').match(/M/g) || []).length); });
+      f.querySelectorAll('svg path.members').forEach(function (p) { views.push((p.getAttribute('d').match(/M/g) || []).length); });
       verdict.frames.push({ time_ms: +f.dataset.time, segments: views });
     });
     try {
@@ -793,7 +913,7 @@ std::string report_html(const std::string& dir_name, const ReportOptions& option
        "</div>\n</section>\n";
   h += "<section id=\"plots\">\n<h2>Plots</h2>\n<div class=\"plots\">\n" + plots(history) +
        "</div>\n</section>\n";
-  h += frames_section(states);
+  h += frames_section(states, obstacles_of(summary));
   h += "<section id=\"view3d\">\n<h2>3-D view</h2>\n";
   if (options.three_js.empty()) {
     h += "<p id=\"view3d-note\">three.js was not installed when this report was written "

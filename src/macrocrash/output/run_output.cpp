@@ -436,7 +436,12 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
     if (k < info.wall_forces_cfc60.size())
       peak_cfc60 =
           *std::max_element(info.wall_forces_cfc60[k].begin(), info.wall_forces_cfc60[k].end());
-    walls[w.name] = {{"peak_force_kN", w.peak},
+    const model::Wall& spec = m.walls[k];
+    auto arr3 = [](const solver::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
+    walls[w.name] = {{"point_mm", arr3(spec.point)},
+                     {"normal", arr3(spec.normal)},
+                     {"velocity_m_per_s", arr3(spec.velocity)},
+                     {"peak_force_kN", w.peak},
                      {"peak_force_cfc60_kN", peak_cfc60},
                      {"mean_force_kN", duration > 0 ? w.impulse / duration : 0.0},
                      {"impulse_N_s", w.impulse},
@@ -447,7 +452,16 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
   json barriers = json::object();
   for (const auto& b : sim.barriers()) {
     const solver::BarrierRecord& r = b.record();
-    barriers[r.name] = {{"energy_J", r.energy},
+    const model::Barrier& spec = m.barriers[std::size_t(&b - sim.barriers().data())];
+    auto arr3 = [](const solver::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
+    barriers[r.name] = {{"point_mm", arr3(spec.point)},
+                        {"normal", arr3(spec.normal)},
+                        {"up", arr3(spec.up)},
+                        {"width_mm", spec.block.width},
+                        {"height_mm", spec.block.height},
+                        {"depth_mm", spec.block.depth},
+                        {"bumper_depth_mm", spec.bumper ? spec.bumper->depth : 0.0},
+                        {"energy_J", r.energy},
                         {"peak_force_kN", r.peak},
                         {"max_crush_mm", r.max_crush},
                         {"unbooked_ploughing_J", r.unpaid},
