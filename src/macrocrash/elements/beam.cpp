@@ -76,6 +76,7 @@ void BeamGroup::update(const solver::NodeStore& nodes, double, std::size_t begin
     const solver::Interface& ib = interfaces[2 * i + 1];
     const double L = length0[i];
     const CorotationalFrame f = corotational_frame(nodes, ia, ib, L, local_rotations[i]);
+    chord_ratio[i] = f.length / L;
     const Vec6& e = f.e;
     const BeamProperties& p = props[i];
     BeamState& st = state[i];

@@ -198,14 +198,10 @@ class CorotationalGroup : public solver::ElementGroup {
       dt = std::min(dt, elements::stable_dt(props[i], length0[i]));
     return dt;
   }
-  double shortest_length_ratio(const solver::NodeStore& nodes) const override {
+  // From the chords the last update measured (chord_ratio), not measured again each step.
+  double shortest_length_ratio(const solver::NodeStore&) const override {
     double ratio = 1;
-    for (std::size_t i = 0; i < size(); ++i) {
-      const solver::Interface &a = interfaces[2 * i], &b = interfaces[2 * i + 1];
-      const solver::Vec3 chord = nodes.x[b.node] + nodes.R[b.node] * b.offset - nodes.x[a.node] -
-                                 nodes.R[a.node] * a.offset;
-      ratio = std::min(ratio, chord.norm() / length0[i]);
-    }
+    for (double r : chord_ratio) ratio = std::min(ratio, r);
     return ratio;
   }
   void stiffness(const solver::NodeStore& nodes, std::size_t i, solver::Mat12& K,
@@ -221,10 +217,12 @@ class CorotationalGroup : public solver::ElementGroup {
     props.push_back(p);
     state.emplace_back();
     local_rotations.emplace_back();
+    chord_ratio.push_back(1.0);
   }
 
   std::vector<double> length0;
   std::vector<LocalRotations> local_rotations;
+  std::vector<double> chord_ratio;  // current chord / length0, at the last update
   std::vector<Properties> props;
   std::vector<State> state;
 };

@@ -493,6 +493,7 @@ void SuperBeamGroup::update(const solver::NodeStore& nodes, double dt, std::size
     const section::SectionResult& r = analyses[std::size_t(p.analysis)];
     SuperBeamState& st = state[i];
     const CorotationalFrame f = corotational_frame(nodes, ia, ib, L, local_rotations[i]);
+    chord_ratio[i] = f.length / L;
     const Vec6& e = f.e;
     Vec6 ep;
     for (int k = 0; k < 6; ++k) ep(k) = st.plastic_deformation[std::size_t(k)];
