@@ -305,7 +305,6 @@ void Simulation::report_non_finite(std::size_t node) const {
 }
 
 void Simulation::compute() {
-  follow_shortening();
   const std::vector<ElementTask>& tasks = tasks_;
   // The elements read the triads as quaternions: one conversion per node, not two per element.
   const std::size_t nq = chunks(nodes_.size(), kNodeChunk);
@@ -318,6 +317,9 @@ void Simulation::compute() {
   pool_->run(tasks.size(), [&](std::size_t t) {
     tasks[t].group->update(nodes_, dt_prev_, tasks[t].begin, tasks[t].end);
   });
+  // After the updates, which measure the chords at this step's positions; before the kick,
+  // which takes the next step.
+  follow_shortening();
   const std::size_t nc = chunks(nodes_.size(), kNodeChunk);
   pool_->run(nc, [&](std::size_t c) { gather_chunk(c); });
   for (auto& b : barriers_) b.apply(nodes_, contact_mass_, time_, 0.5 * (dt_prev_ + dt_));
