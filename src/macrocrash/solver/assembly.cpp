@@ -859,10 +859,16 @@ double Simulation::choose_step() {
   // The stable step of what each node carries, and no longer than the elements' own wave
   // transit, times the safety factor.
   double dt = stable_step();
-  for (const auto& g : groups_)
-    if (g->wave_step() < dt) {
-      dt = g->wave_step();
-      step_limited_by_ = fmt::format("the wave transit of the {} elements", g->type_name());
+  // The groups' wave transits are built on the initial lengths: found once.
+  if (wave_steps_.size() != groups_.size()) {
+    wave_steps_.clear();
+    for (const auto& g : groups_) wave_steps_.push_back(g->wave_step());
+  }
+  for (std::size_t k = 0; k < groups_.size(); ++k)
+    if (wave_steps_[k] < dt) {
+      dt = wave_steps_[k];
+      step_limited_by_ =
+          fmt::format("the wave transit of the {} elements", groups_[k]->type_name());
     }
   // Barriers and bodies' skins add their contact stiffness: omega^2 <= (2 / dt)^2 + omega_c^2
   // (docs/derivations.md §15.4).
@@ -958,9 +964,12 @@ double Simulation::stable_step() const {
     return std::sqrt(std::max(k, 0.0) / m) + std::max(c, 0.0) / m;
   };
   std::vector<double> total(6 * n, 0.0);
+  // Each element reduced once for both passes (the step is recomputed as elements shorten).
+  std::vector<Reduced> reduced;
   for (const auto& g : groups_)
     for (std::size_t e = 0; e < g->size(); ++e) {
-      const Reduced r = reduce(*g, e);
+      reduced.push_back(reduce(*g, e));
+      const Reduced& r = reduced.back();
       for (std::size_t k = 0; k < r.owners.size(); ++k)
         for (int d = 0; d < 6; ++d) {
           const double mass = moving_mass(r.owners[k], d);
@@ -970,9 +979,10 @@ double Simulation::stable_step() const {
         }
     }
   double dt = std::numeric_limits<double>::infinity();
+  std::size_t next = 0;
   for (const auto& g : groups_)
     for (std::size_t e = 0; e < g->size(); ++e) {
-      const Reduced r = reduce(*g, e);
+      const Reduced& r = reduced[next++];
       std::vector<Eigen::Index> free;
       std::vector<double> scale;
       for (std::size_t k = 0; k < r.owners.size(); ++k)
@@ -997,7 +1007,9 @@ double Simulation::stable_step() const {
         }
       using Solver = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>;
       const double w2 = std::max(0.0, Solver(A, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
-      const double b = std::max(0.0, Solver(B, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+      const double b =
+          B.isZero(0) ? 0.0
+                      : std::max(0.0, Solver(B, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
       if (w2 > 0 || b > 0) {
         const double element_dt = 2 / (std::sqrt(w2 + b * b) + b);
         if (element_dt < dt) {
