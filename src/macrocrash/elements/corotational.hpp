@@ -198,12 +198,14 @@ class CorotationalGroup : public solver::ElementGroup {
       dt = std::min(dt, elements::stable_dt(props[i], length0[i]));
     return dt;
   }
-  // From the chords the last update measured (chord_ratio), not measured again each step.
-  double shortest_length_ratio(const solver::NodeStore&) const override {
-    double ratio = 1;
-    for (double r : chord_ratio) ratio = std::min(ratio, r);
-    return ratio;
+  // From the chords the last update measured (chord_ratio), element by element: each one's
+  // transverse stiffness grows as it shortens, whichever is the shortest.
+  bool shortened(double factor) const override {
+    for (std::size_t i = 0; i < chord_ratio.size(); ++i)
+      if (chord_ratio[i] < factor * ratio_at_step[i]) return true;
+    return false;
   }
+  void mark_lengths() override { ratio_at_step = chord_ratio; }
   void stiffness(const solver::NodeStore& nodes, std::size_t i, solver::Mat12& K,
                  solver::Mat12& C) const override {
     K = beam_node_stiffness(nodes, interfaces[2 * i], interfaces[2 * i + 1], props[i], length0[i]);
@@ -218,11 +220,13 @@ class CorotationalGroup : public solver::ElementGroup {
     state.emplace_back();
     local_rotations.emplace_back();
     chord_ratio.push_back(1.0);
+    ratio_at_step.push_back(1.0);
   }
 
   std::vector<double> length0;
   std::vector<LocalRotations> local_rotations;
-  std::vector<double> chord_ratio;  // current chord / length0, at the last update
+  std::vector<double> chord_ratio;    // current chord / length0, at the last update
+  std::vector<double> ratio_at_step;  // chord_ratio when the step was last chosen
   std::vector<Properties> props;
   std::vector<State> state;
 };

@@ -897,14 +897,15 @@ void Simulation::follow_shortening() {
   // rotation of a given transverse motion, and with it the transverse stiffness, grow as
   // (L0 / L)^2, so a compacted fold stack of a fifth of its length vibrates five times faster
   // than at the start. The step follows (docs/derivations.md §6, "The step follows crushed
-  // elements"): recomputed whenever some
-  // element has shortened by another 5 %, and taken 5 % short, so that it stays within the
-  // stable step (proportional to L in that mode) until the next recomputation; it never grows.
+  // elements"): recomputed whenever some element has shortened by another 5 % since it was last
+  // chosen (each element's own ratio: the most shortened one need not set the step), and taken
+  // 5 % short, so that it stays within the stable step (proportional to L in that mode) until the
+  // next recomputation; it never grows.
   constexpr double kShortening = 0.95;
-  double ratio = 1;
-  for (const auto& g : groups_) ratio = std::min(ratio, g->shortest_length_ratio(nodes_));
-  if (ratio >= kShortening * length_ratio_at_step_) return;
-  length_ratio_at_step_ = ratio;
+  bool any = false;
+  for (const auto& g : groups_) any = any || g->shortened(kShortening);
+  if (!any) return;
+  for (const auto& g : groups_) g->mark_lengths();
   const double dt = kShortening * choose_step();
   if (dt < dt_) dt_ = dt;
 }

@@ -47,9 +47,10 @@ class ElementGroup {
   // a node raises the stable step of what the node carries, but not how finely the element's
   // folds and hinges are followed; infinity for massless elements.
   virtual double wave_step() const { return std::numeric_limits<double>::infinity(); }
-  // The smallest ratio of an element's current chord to the length its stiffness was built on
-  // (1 for elements without one): the step must follow elements crushed short.
-  virtual double shortest_length_ratio(const NodeStore&) const { return 1.0; }
+  // Whether some element's chord has shortened below `factor` times what it was when the step
+  // was last chosen (mark_lengths): the step must follow elements crushed short.
+  virtual bool shortened(double /*factor*/) const { return false; }
+  virtual void mark_lengths() {}
   // Called once the step dt is known, before the first update: an element whose force at t = 0
   // is not zero (a damper on moving nodes) starts its work integral half a step back, as the
   // Iterator does with the nodes' work (docs/derivations.md §6).

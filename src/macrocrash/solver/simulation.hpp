@@ -224,7 +224,6 @@ class Simulation {
   const elements::JointCoreGroup* joint_core_group_ = nullptr;  // in groups_, or none
   model::Control control_;
   double stable_step_ = 0;               // the last choose_step()
-  double length_ratio_at_step_ = 1;      // shortest chord / initial length when it was chosen
   std::vector<double> wave_steps_;       // per group, from the initial lengths
   mutable std::string step_limited_by_;  // the element whose (K, M) set the stable step
   long rebound_master_ = -1;
