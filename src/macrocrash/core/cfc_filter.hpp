@@ -8,6 +8,9 @@
 
 namespace macrocrash {
 
+// The class crash tests read wall forces and crash pulses through.
+inline constexpr double kCrashTestCfc = 60;
+
 // The record filtered with class `cfc` (60, 180, 600, 1000), sampled every `interval_s`
 // seconds. Each pass starts from the record's end value held (a signal at rest before it starts
 // stays at rest). Requires at least the standard's sampling rate, ten times the class

@@ -2,6 +2,9 @@
 #include "macrocrash/output/crash_pulse.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <tuple>
+#include <utility>
 
 #include "macrocrash/core/cfc_filter.hpp"
 #include "macrocrash/core/occupant_load.hpp"
@@ -90,16 +93,18 @@ CrashPulse CrashPulseRecorder::result() const {
   // Slowing down is positive: minus the mean rate of the forward velocity over each row.
   p.deceleration = interval_rates(times_, p.velocity);
   for (double& a : p.deceleration) a = -a * kPerMsInG + 0.0;
-  p.deceleration_cfc60 = cfc_filter_rows(times_, p.deceleration, 60);
-  if (!p.deceleration.empty()) {
-    const auto peak = std::max_element(p.deceleration.begin(), p.deceleration.end());
-    p.peak_deceleration = *peak;
-    p.time_of_peak_deceleration = times_[std::size_t(peak - p.deceleration.begin())];
-  }
-  if (!p.deceleration_cfc60.empty()) {
-    const auto peak = std::max_element(p.deceleration_cfc60.begin(), p.deceleration_cfc60.end());
-    p.peak_deceleration_cfc60 = *peak;
-    p.time_of_peak_deceleration_cfc60 = times_[std::size_t(peak - p.deceleration_cfc60.begin())];
+  p.deceleration_cfc60 = cfc_filter_rows(times_, p.deceleration, kCrashTestCfc);
+  // The largest value of a record at the rows and its time.
+  auto peak = [&](const std::vector<double>& record) -> std::optional<std::pair<double, double>> {
+    if (record.empty()) return std::nullopt;
+    const auto at = std::max_element(record.begin(), record.end());
+    return std::pair{*at, times_[std::size_t(at - record.begin())]};
+  };
+  if (const auto raw = peak(p.deceleration))
+    std::tie(p.peak_deceleration, p.time_of_peak_deceleration) = *raw;
+  if (const auto filtered = peak(p.deceleration_cfc60)) {
+    p.peak_deceleration_cfc60 = filtered->first;
+    p.time_of_peak_deceleration_cfc60 = filtered->second;
   }
   p.olc = occupant_load_criterion(times_, p.velocity);
   return p;

@@ -16,7 +16,9 @@ namespace macrocrash::output {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kCfc60 = 60;  // the class crash tests read forces and pulses through
+nlohmann::json vec_json(const solver::Vec3& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
 
 const char* const kEnergyColumns[] = {"kinetic_J", "internal_J",   "external_work_J",
                                       "wall_J",    "damping_J",    "friction_J",
@@ -156,7 +158,7 @@ std::vector<std::vector<double>> HistoryRecorder::wall_forces_cfc60() const {
   for (std::size_t w = 0; w < wall_names_.size(); ++w) {
     std::vector<double> impulse;  // N s; its rate in N s / ms = kN
     for (const auto& row : wall_impulses_) impulse.push_back(row[w]);
-    std::vector<double> filtered = cfc_filter_rows(t, interval_rates(t, impulse), kCfc60);
+    std::vector<double> filtered = cfc_filter_rows(t, interval_rates(t, impulse), kCrashTestCfc);
     if (filtered.empty()) return {};
     out.push_back(std::move(filtered));
   }
@@ -375,15 +377,14 @@ nlohmann::json crash_summary(const CrashPulse& p) {
   using json = nlohmann::json;
   auto maybe = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
   return {{"body", p.body},
-          {"direction", json::array({p.direction.x(), p.direction.y(), p.direction.z()})},
+          {"direction", vec_json(p.direction)},
           {"initial_velocity_m_per_s", p.initial_velocity},
           {"dynamic_crush_mm", p.dynamic_crush},
           {"time_of_dynamic_crush_ms", p.time_of_dynamic_crush},
           {"time_to_zero_velocity_ms", maybe(p.time_to_zero_velocity)},
           {"rebound_velocity_m_per_s", p.rebound_velocity},
           {"mass_kg", p.mass},
-          {"end_velocity_m_per_s",
-           json::array({p.end_velocity.x(), p.end_velocity.y(), p.end_velocity.z()})},
+          {"end_velocity_m_per_s", vec_json(p.end_velocity)},
           {"peak_deceleration_g", p.peak_deceleration},
           {"time_of_peak_deceleration_ms", p.time_of_peak_deceleration},
           {"peak_deceleration_cfc60_g", maybe(p.peak_deceleration_cfc60)},
@@ -419,12 +420,11 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
   json nodes = json::object();
   for (int id : m.output.nodes) {
     const auto i = std::size_t(sim.node_index(id));
-    auto arr = [](const solver::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
-    nodes[std::to_string(id)] = {{"displacement_mm", arr(sim.displacement(i))},
-                                 {"rotation_deg", arr(sim.rotation(i) * kDeg)},
-                                 {"velocity_m_per_s", arr(sim.velocity(i))},
-                                 {"reaction_kN", arr(sim.reaction(i))},
-                                 {"reaction_moment_kN_mm", arr(sim.reaction_moment(i))}};
+    nodes[std::to_string(id)] = {{"displacement_mm", vec_json(sim.displacement(i))},
+                                 {"rotation_deg", vec_json(sim.rotation(i) * kDeg)},
+                                 {"velocity_m_per_s", vec_json(sim.velocity(i))},
+                                 {"reaction_kN", vec_json(sim.reaction(i))},
+                                 {"reaction_moment_kN_mm", vec_json(sim.reaction_moment(i))}};
   }
   j["nodes"] = nodes;
   json walls = json::object();
@@ -437,10 +437,9 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
       peak_cfc60 =
           *std::max_element(info.wall_forces_cfc60[k].begin(), info.wall_forces_cfc60[k].end());
     const model::Wall& spec = m.walls[k];
-    auto arr3 = [](const solver::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
-    walls[w.name] = {{"point_mm", arr3(spec.point)},
-                     {"normal", arr3(spec.normal)},
-                     {"velocity_m_per_s", arr3(spec.velocity)},
+    walls[w.name] = {{"point_mm", vec_json(spec.point)},
+                     {"normal", vec_json(spec.normal)},
+                     {"velocity_m_per_s", vec_json(spec.velocity)},
                      {"peak_force_kN", w.peak},
                      {"peak_force_cfc60_kN", peak_cfc60},
                      {"mean_force_kN", duration > 0 ? w.impulse / duration : 0.0},
@@ -453,10 +452,9 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
   for (const auto& b : sim.barriers()) {
     const solver::BarrierRecord& r = b.record();
     const model::Barrier& spec = m.barriers[std::size_t(&b - sim.barriers().data())];
-    auto arr3 = [](const solver::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
-    barriers[r.name] = {{"point_mm", arr3(spec.point)},
-                        {"normal", arr3(spec.normal)},
-                        {"up", arr3(spec.up)},
+    barriers[r.name] = {{"point_mm", vec_json(spec.point)},
+                        {"normal", vec_json(spec.normal)},
+                        {"up", vec_json(spec.up)},
                         {"width_mm", spec.block.width},
                         {"height_mm", spec.block.height},
                         {"depth_mm", spec.block.depth},
@@ -502,11 +500,10 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
   json bodies = json::object();
   for (std::size_t k = 0; k < sim.rigid_body_count(); ++k) {
     const std::size_t n = sim.rigid_body_node(k);
-    auto arr = [](const solver::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
     const BodyExtreme far = k < info.bodies.size() ? info.bodies[k] : BodyExtreme{};
-    bodies[m.rigid_bodies[k].name] = {{"displacement_mm", arr(sim.displacement(n))},
-                                      {"velocity_m_per_s", arr(sim.velocity(n))},
-                                      {"rotation_deg", arr(sim.rigid_body_rotation(k) * kDeg)},
+    bodies[m.rigid_bodies[k].name] = {{"displacement_mm", vec_json(sim.displacement(n))},
+                                      {"velocity_m_per_s", vec_json(sim.velocity(n))},
+                                      {"rotation_deg", vec_json(sim.rigid_body_rotation(k) * kDeg)},
                                       {"max_displacement_mm", far.displacement},
                                       {"time_of_max_displacement_ms", far.time}};
   }

@@ -806,8 +806,10 @@ void Simulation::assemble(const model::Model& m) {
   damping_ = m.control.damping;
 
   control_ = m.control;
+  // The groups' wave transits are built on the initial lengths: found once.
+  for (const auto& g : groups_) wave_steps_.push_back(g->wave_step());
   const double dt = choose_step();
-  if (!std::isfinite(stable_step_)) {
+  if (!std::isfinite(dt)) {
     dt_ = m.control.end_time / 1000;
     notes_.push_back(
         "no element limits the time step and control.max_dt is not given: "
@@ -859,11 +861,6 @@ double Simulation::choose_step() {
   // The stable step of what each node carries, and no longer than the elements' own wave
   // transit, times the safety factor.
   double dt = stable_step();
-  // The groups' wave transits are built on the initial lengths: found once.
-  if (wave_steps_.size() != groups_.size()) {
-    wave_steps_.clear();
-    for (const auto& g : groups_) wave_steps_.push_back(g->wave_step());
-  }
   for (std::size_t k = 0; k < groups_.size(); ++k)
     if (wave_steps_[k] < dt) {
       dt = wave_steps_[k];
@@ -883,7 +880,6 @@ double Simulation::choose_step() {
     dt = *control_.max_dt;
     step_limited_by_ = "control.max_dt";
   }
-  stable_step_ = dt;
   if (control_.min_dt && dt < *control_.min_dt)
     throw UnstableRun{
         fmt::format("the stable time step {:.4g} ms is below control.min_dt = "

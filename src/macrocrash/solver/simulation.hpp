@@ -223,7 +223,6 @@ class Simulation {
 
   const elements::JointCoreGroup* joint_core_group_ = nullptr;  // in groups_, or none
   model::Control control_;
-  double stable_step_ = 0;               // the last choose_step()
   std::vector<double> wave_steps_;       // per group, from the initial lengths
   mutable std::string step_limited_by_;  // the element whose (K, M) set the stable step
   long rebound_master_ = -1;
