@@ -2,8 +2,11 @@
 // degrees of freedom), its own mass placed where it is (`centre`), and a run that ends when a
 // body rebounds (`control.stop_on_rebound`). Each expected value is a hand calculation in the
 // comment above it.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <numbers>
@@ -206,6 +209,63 @@ TEST(CompactedSuperBeam, TheStepFollowsItsChordAsItIsCrushedShort) {
   EXPECT_GT(dt0, stable(L));  // the first step would not do
   EXPECT_LE(sim.dt(), 0.9 * stable(L) * (1 + 1e-9));
   EXPECT_GE(sim.dt(), 0.9 * 0.85 * stable(L));
+}
+
+TEST(CompactedSuperBeam, MassScalingHoldsTheStepAndBooksTheEnergyItGives) {
+  // The SuperBeam above, crushed to 30 mm with control.mass_scaling_dt at its first step: mass
+  // is added instead of the step shrinking, and the step stays at its first value. Each time
+  // the chord has shortened 5 %, the nodes' masses and inertias are raised (1 % over) until the
+  // element's stable step times dt_scale is the target over 0.95, so that 5 % more shortening
+  // keeps it above the target. Closed form of that step, in the strong plane: lumped masses m
+  // and inertias J at both ends, end moments (EI / L0) [4 2; 2 4] (theta - psi), chord rotation
+  // psi = (w2 - w1) / L, end shears (M1 + M2) / L; its largest frequency from the 4 x 4
+  // problem. Now, crushed past the last raise, dt_scale x 2 / omega must lie between the target
+  // and 1.01^0.5 / 0.95 times it. The mass takes the node's velocity (node 2 moves at 10 m/s
+  // along x): the energy it is given, 1/2 dm v^2, is supplied to the ledger, which balances.
+  const std::string body =
+      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+      "sections: {bumper: {shape: rectangle, width: 60, height: 100, thickness: 2.0, material: "
+      "steel}}\n"
+      "nodes: {1: [0, 0, 0], 2: [200, 0, 0]}\n"
+      "elements: [{type: superbeam, nodes: [1, 2], section: bumper, orientation: [0, 0, 1]}]\n"
+      "prescribed: [{nodes: [1], velocity: [0, ~, ~]}, {nodes: [2], velocity: [-10 m/s, ~, ~]}]\n";
+  const double dt0 =
+      Simulation(testing::model_from(
+                     body + "control: {end_time: 20 ms, rotational_mass_scaling: true}\n", "a"))
+          .dt();
+  const model::Model m = testing::model_from(
+      body + fmt::format("control: {{end_time: 20 ms, rotational_mass_scaling: true, "
+                         "mass_scaling_dt: {:.17g}}}\n",
+                         dt0),
+      "scaled");
+  Simulation sim(m);
+  const double worst = testing::run_to(sim, 17);
+  const Vec3 a = sim.displacement(std::size_t(sim.node_index(1)));
+  const Vec3 b = Vec3(200, 0, 0) + sim.displacement(std::size_t(sim.node_index(2)));
+  const double L = (b - a).norm(), L0 = 200;
+  EXPECT_NEAR(L, 30, 1.0);
+  EXPECT_NEAR(sim.dt(), dt0, 1e-12 * dt0);
+  EXPECT_GT(sim.added_mass(), 0.0);
+  const double EI = 210 * 933333.3;
+  const double mass = 7.85e-6 * 640 * L0 / 2 + sim.added_mass() / 2;
+  const double inertia = 0.5 * 7.85e-6 * L0 * (933333.3 + 432000) + sim.added_inertia() / 2;
+  // Rows: forces on (w1, theta1, w2, theta2) of unit displacements.
+  Eigen::Matrix4d K;
+  const double k = EI / L0;
+  K << 12 * k / (L * L), 6 * k / L, -12 * k / (L * L), 6 * k / L,   //
+      6 * k / L, 4 * k, -6 * k / L, 2 * k,                          //
+      -12 * k / (L * L), -6 * k / L, 12 * k / (L * L), -6 * k / L,  //
+      6 * k / L, 2 * k, -6 * k / L, 4 * k;
+  const Eigen::Vector4d s(1 / std::sqrt(mass), 1 / std::sqrt(inertia), 1 / std::sqrt(mass),
+                          1 / std::sqrt(inertia));
+  const Eigen::Matrix4d A = s.asDiagonal() * K * s.asDiagonal();
+  const double w2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(A).eigenvalues().maxCoeff();
+  const double ratio = 0.9 * 2 / std::sqrt(w2) / dt0;
+  EXPECT_GE(ratio, 1 - 1e-6);
+  EXPECT_LE(ratio, std::sqrt(1.01) / 0.95 + 1e-6);
+  const solver::Energies e = sim.energies();
+  EXPECT_NEAR(e.mass_scaling, 0.5 * sim.added_mass() / 2 * 100, 0.05 * e.mass_scaling);
+  EXPECT_LT(worst, 1e-9);  // exact but for round-off
 }
 
 TEST(CorotationalBeam, StoresTheWorkOfAnEndTurnedFarAboutASkewAxis) {

@@ -90,7 +90,7 @@ void BeamGroup::update(const solver::NodeStore& nodes, double, std::size_t begin
       if (h[0].value(q, 0) > 0 || h[1].value(q, 0) > 0) {
         const Mat6 K = local_stiffness(p, L);
         const Vec6 q_trial = q;
-        ReturnResult rr = return_map(K, q_trial, h, q);
+        ReturnResult rr = return_map(K, local_compliance(p, L), q_trial, h, q);
         if (!rr.converged)  // a corner of the surface: scale back radially, safe if rough
           for (std::size_t k = 0; k < 2; ++k) {
             const double g = h[k].g(q);

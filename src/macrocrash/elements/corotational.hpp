@@ -157,6 +157,19 @@ inline Vec6 local_flexibility(const ElasticBeam& p, double L, const Vec6& dq) {
   return d;
 }
 
+// The same as a matrix, C = K^-1 (the return mapping's metric).
+inline Mat6 local_compliance(const ElasticBeam& p, double L) {
+  Mat6 C = Mat6::Zero();
+  const double fy = L / (6 * p.EIy), fz = L / (6 * p.EIz);
+  C(0, 0) = L / p.EA;
+  C(1, 1) = L / p.GJ;
+  C(2, 2) = C(3, 3) = 2 * fy;
+  C(2, 3) = C(3, 2) = -fy;
+  C(4, 4) = C(5, 5) = 2 * fz;
+  C(4, 5) = C(5, 4) = -fz;
+  return C;
+}
+
 // q = K el written out: the 6x6 product is mostly zeros and this is the hot loop.
 inline Vec6 elastic_forces(const ElasticBeam& p, double L, const Vec6& el) {
   const double ky = p.EIy / L, kz = p.EIz / L;

@@ -520,10 +520,25 @@ void SuperBeamGroup::update(const solver::NodeStore& nodes, double dt, std::size
       crush_mid = mb.crush_mid;
       crushable = mb.crushable_length;
     }
-    const double Nc = crush_capacity(p, own_mid, crush_mid, crushable);
-    const double Nc_triggered =
-        p.sequence_triggered ? crush_capacity(p, own_mid, crush_mid, crushable, true) : Nc;
-    const double Tc = torsion_capacity(p, st.twist + 0.5 * st.last_twist);
+    // The capacities change only with the state they are taken at; most elements are
+    // elastic on most steps, and their lobe, fold and twist laws are not looked up again.
+    SuperBeamState::Capacities& cap = st.capacities;
+    const double twist_mid = st.twist + 0.5 * st.last_twist;
+    const std::array<double, 2> psi{st.fold_rotation[0] + 0.5 * st.last_fold[0],
+                                    st.fold_rotation[1] + 0.5 * st.last_fold[1]};
+    if (cap.own_mid != own_mid || cap.crush_mid != crush_mid || cap.twist_mid != twist_mid ||
+        cap.psi != psi) {
+      cap.own_mid = own_mid;
+      cap.crush_mid = crush_mid;
+      cap.twist_mid = twist_mid;
+      cap.psi = psi;
+      cap.Nc = crush_capacity(p, own_mid, crush_mid, crushable);
+      cap.Nc_triggered =
+          p.sequence_triggered ? crush_capacity(p, own_mid, crush_mid, crushable, true) : cap.Nc;
+      cap.Tc = torsion_capacity(p, twist_mid);
+      cap.known = {};
+    }
+    const double Nc = cap.Nc, Nc_triggered = cap.Nc_triggered, Tc = cap.Tc;
     std::array<SuperYield, 2> y;
     for (int end_ = 0; end_ < 2; ++end_) {
       const auto k = std::size_t(end_);
@@ -532,13 +547,17 @@ void SuperBeamGroup::update(const solver::NodeStore& nodes, double dt, std::size
       h.Nc = (p.triggered[k] ? Nc_triggered : std::max(Nc, Nc_triggered)) * axial_factor;
       h.Nt = p.tension_capacity;
       h.Tc = Tc;
-      const double psi = st.fold_rotation[k] + 0.5 * st.last_fold[k];
       // Which side the trial moments compress (Hermite curvature at the end: w'' = M1y / EI at
       // end 1, -M2y / EI at end 2, strain -z w''; about z, v'' = -M1z / EI and M2z / EI, strain
       // -y v''): an asymmetric section (a hat) folds differently on its two sides.
       const std::array<bool, 2> compressed_at_max{end_ == 0 ? q(2) > 0 : q(3) < 0,
                                                   end_ == 0 ? q(4) < 0 : q(5) > 0};
-      const std::array<double, 2> M = bending_capacities(p, psi, compressed_at_max);
+      const std::size_t sides = 2 * std::size_t(compressed_at_max[0]) + compressed_at_max[1];
+      if (!cap.known[k][sides]) {
+        cap.moments[k][sides] = bending_capacities(p, psi[k], compressed_at_max);
+        cap.known[k][sides] = true;
+      }
+      const std::array<double, 2>& M = cap.moments[k][sides];
       h.My = M[0] * bending_factor;
       h.Mz = M[1] * bending_factor;
     }
@@ -555,7 +574,7 @@ void SuperBeamGroup::update(const solver::NodeStore& nodes, double dt, std::size
       if (axial_crushing_return(y, q)) {
         // Both hinges crush with end moments at the tips of their cones (docs/derivations.md
         // §9.4): the folds take the axial force alone, the moments stay elastic.
-      } else if (!return_map(K, q_trial, y, q).converged) {
+      } else if (!return_map(K, local_compliance(p, L), q_trial, y, q).converged) {
         // Scale back onto the surface along the trial direction (bisection on the scale).
         double lo = 0, hi = 1;
         for (int it = 0; it < 60; ++it) {

@@ -141,6 +141,16 @@ struct SuperBeamState {
   SuperBeamMode mode = SuperBeamMode::elastic;
   double max_rotation = 0;   // largest hinge rotation so far, rad (elastic + plastic)
   double surface_value = 0;  // largest f of the two hinges after the update (0 when flowing)
+  // The static capacities of the last update and the state they were taken at: an element
+  // that has not flowed since (and whose member has not crushed further) reuses them.
+  struct Capacities {
+    double own_mid = -1, crush_mid = -1, twist_mid = -1;
+    std::array<double, 2> psi{-1, -1};
+    double Nc = 0, Nc_triggered = 0, Tc = 0;
+    // Per end, per side pair (compressed_at_max about y and z: index 2 y + z), or < 0.
+    std::array<std::array<std::array<double, 2>, 4>, 2> moments{};
+    std::array<std::array<bool, 4>, 2> known{};
+  } capacities;
 };
 
 class SuperBeamGroup final : public CorotationalGroup<SuperBeamProperties, SuperBeamState> {

@@ -299,6 +299,7 @@ std::string plots(const History& h) {
                     {"damping_J", "damping"},
                     {"friction_J", "friction"},
                     {"added_mass_J", "added mass"},
+                    {"mass_scaling_J", "given to scaled mass"},
                     {"external_work_J", "external work"}},
                    false, true);
   s += plot_figure(h, "energy_error", "Energy balance error", "error (%)",

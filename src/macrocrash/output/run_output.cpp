@@ -20,9 +20,9 @@ nlohmann::json vec_json(const solver::Vec3& v) {
   return nlohmann::json::array({v.x(), v.y(), v.z()});
 }
 
-const char* const kEnergyColumns[] = {"kinetic_J", "internal_J",   "external_work_J",
-                                      "wall_J",    "damping_J",    "friction_J",
-                                      "barrier_J", "added_mass_J", "energy_balance_error"};
+const char* const kEnergyColumns[] = {
+    "kinetic_J",  "internal_J", "external_work_J", "wall_J",         "damping_J",
+    "friction_J", "barrier_J",  "added_mass_J",    "mass_scaling_J", "energy_balance_error"};
 
 std::string safe_name(const std::string& s) {
   std::string out;
@@ -112,7 +112,7 @@ solver::Energies HistoryRecorder::record(const solver::Simulation& sim) {
   const solver::Energies e = sim.energies();
   max_error_ = std::max(max_error_, e.balance_error);
   for (double v : {e.kinetic, e.internal, e.external_work, e.wall, e.damping, e.friction, e.barrier,
-                   e.added_mass, e.balance_error})
+                   e.added_mass, e.mass_scaling, e.balance_error})
     row.push_back(v);
   for (int i : nodes_) {
     const auto n = std::size_t(i);
@@ -412,10 +412,14 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
   j["energy_J"] = {
       {"kinetic", e.kinetic}, {"internal", e.internal},     {"external_work", e.external_work},
       {"wall", e.wall},       {"damping", e.damping},       {"friction", e.friction},
-      {"barrier", e.barrier}, {"added_mass", e.added_mass}, {"initial", e.initial}};
+      {"barrier", e.barrier}, {"added_mass", e.added_mass}, {"mass_scaling", e.mass_scaling},
+      {"initial", e.initial}};
   j["energy_balance_error"] = e.balance_error;
   j["max_energy_balance_error"] = std::max(info.max_balance_error, e.balance_error);
   j["added_mass_kg"] = sim.added_mass();
+  // Of the model's physical mass (control.mass_scaling_dt adds it as elements are crushed).
+  if (const double total = sim.mass_centre().mass - sim.added_mass(); total > 0)
+    j["added_mass_percent"] = 100 * sim.added_mass() / total;
   j["added_inertia_kg_mm2"] = sim.added_inertia();
   json nodes = json::object();
   for (int id : m.output.nodes) {

@@ -857,10 +857,10 @@ void Simulation::assemble(const model::Model& m) {
   }
 }
 
-double Simulation::choose_step() {
-  // The stable step of what each node carries, and no longer than the elements' own wave
-  // transit, times the safety factor.
-  double dt = stable_step();
+double Simulation::choose_step(double margin) {
+  // The stable step of what each node carries (times the margin), and no longer than the
+  // elements' own wave transit, times the safety factor.
+  double dt = margin * stable_step();
   for (std::size_t k = 0; k < groups_.size(); ++k)
     if (wave_steps_[k] < dt) {
       dt = wave_steps_[k];
@@ -902,8 +902,52 @@ void Simulation::follow_shortening() {
   for (const auto& g : groups_) any = any || g->shortened(kShortening);
   if (!any) return;
   for (const auto& g : groups_) g->mark_lengths();
-  const double dt = kShortening * choose_step();
+  // With control.mass_scaling_dt, mass is added instead where the step would fall below it,
+  // enough that it stays there until the next recomputation (docs/derivations.md §6).
+  if (control_.mass_scaling_dt) scale_masses_to(*control_.mass_scaling_dt / kShortening);
+  const double dt = choose_step(kShortening);
   if (dt < dt_) dt_ = dt;
+}
+
+void Simulation::scale_masses_to(double target) {
+  // Selective mass scaling as crash codes apply it during a run (LS-DYNA's negative DT2MS): an
+  // element whose step times dt_scale is below the target gets (f - 1) times its share of each
+  // free node's mass and rotary inertia, f = (target / its step)^2, and as the shares follow
+  // the new masses a few passes settle it. The added mass takes the node's velocity: the
+  // central-difference energy 1/2 m v- . v+ then rises by exactly 1/2 dm |v-|^2 (v- the
+  // velocity before this step's kick), which the ledger books as supplied (derivations §6).
+  const std::size_t n = nodes_.size();
+  std::vector<double> dm(n), dJ(n);
+  for (int pass = 0; pass < 6; ++pass) {
+    std::vector<ElementStep> steps;
+    stable_step(&steps);
+    std::fill(dm.begin(), dm.end(), 0.0);
+    std::fill(dJ.begin(), dJ.end(), 0.0);
+    bool any = false;
+    for (const ElementStep& e : steps) {
+      const double dt = e.dt * control_.dt_scale;
+      if (!(dt < target)) continue;
+      // 1 % over: the shares move towards the scaled element as the passes go.
+      const double f = 1.01 * (target / dt) * (target / dt);
+      for (const ElementStep::Share& sh : e.shares) {
+        dm[sh.node] = std::max(dm[sh.node], (f - 1) * sh.mass);
+        dJ[sh.node] = std::max(dJ[sh.node], (f - 1) * sh.inertia);
+        any = any || sh.mass > 0 || sh.inertia > 0;
+      }
+    }
+    if (!any) return;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(dm[i] > 0) && !(dJ[i] > 0)) continue;
+      scaling_energy_ +=
+          0.5 * dm[i] * nodes_.v[i].squaredNorm() + 0.5 * dJ[i] * nodes_.w[i].squaredNorm();
+      nodes_.mass[i] += dm[i];
+      nodes_.inertia[i] += Vec3::Constant(dJ[i]);
+      added_node_mass_[i] += dm[i];
+      added_node_inertia_[i] += dJ[i];
+      added_mass_ += dm[i];
+      added_inertia_ += dJ[i];
+    }
+  }
 }
 
 std::uint8_t Simulation::constrained_dofs(std::size_t i) const {
@@ -915,7 +959,7 @@ std::uint8_t Simulation::constrained_dofs(std::size_t i) const {
   return constrained;
 }
 
-double Simulation::stable_step() const {
+double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
   // Element eigenvalue inequality with shared node masses (docs/derivations.md §6): every
   // free degree of freedom's mass is split among the elements that load it, in proportion to
   // the frequency each gives it alone; then M = sum M_e and K = sum K_e, so the largest
@@ -933,15 +977,17 @@ double Simulation::stable_step() const {
     if (!active_[o] || (d >= 3 && !rotating_[o]) || (constrained_dofs(o) >> d & 1)) return 0.0;
     return d < 3 ? nodes_.mass[o] : nodes_.inertia[o].minCoeff();
   };
+  // At most two owners: 12 x 12, fixed size (the step is recomputed as elements shorten, and
+  // mass scaling repeats it).
   struct Reduced {
     std::vector<std::size_t> owners;
-    Eigen::MatrixXd K, C;
+    Mat12 K, C;
   };
   auto reduce = [&](const ElementGroup& g, std::size_t e) {
     Mat12 K, C;
     g.stiffness(nodes_, e, K, C);
     Reduced r;
-    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(12, 12);
+    Mat12 G = Mat12::Zero();
     for (int end = 0; end < 2; ++end) {
       const std::size_t node = g.interfaces[2 * e + std::size_t(end)].node, o = owner(node);
       auto it = std::find(r.owners.begin(), r.owners.end(), o);
@@ -952,9 +998,10 @@ double Simulation::stable_step() const {
       const Vec3 arm = nodes_.x[node] - nodes_.x[o];
       G.block<3, 3>(6 * end, col + 3) = -rotation::skew(arm);
     }
-    const Eigen::MatrixXd Gr = G.leftCols(6 * Eigen::Index(r.owners.size()));
-    r.K = Gr.transpose() * K * Gr;
-    r.C = Gr.transpose() * C * Gr;
+    // Columns of a second owner that is not there stay zero: zero rows and columns of K and
+    // C, which are never free below.
+    r.K = G.transpose() * K * G;
+    r.C = G.transpose() * C * G;
     return r;
   };
   auto frequency = [](double k, double c, double m) {
@@ -994,21 +1041,39 @@ double Simulation::stable_step() const {
           scale.push_back(1 / std::sqrt(share));
         }
       if (free.empty()) continue;
-      const auto f = Eigen::Index(free.size());
-      Eigen::MatrixXd A(f, f), B(f, f);
-      for (Eigen::Index i = 0; i < f; ++i)
-        for (Eigen::Index j = 0; j < f; ++j) {
-          const double s2 = scale[std::size_t(i)] * scale[std::size_t(j)];
-          A(i, j) = s2 * r.K(free[std::size_t(i)], free[std::size_t(j)]);
-          B(i, j) = s2 * r.C(free[std::size_t(i)], free[std::size_t(j)]);
+      ElementStep step;
+      if (per_element) {
+        // Each owner's share of its translational and rotational mass (the largest over its
+        // directions): what mass scaling raises to lengthen this element's step.
+        for (std::size_t k = 0; k < r.owners.size(); ++k) {
+          if (rigid_of_[r.owners[k]] >= 0 || r.owners[k] >= node_ids_.size()) continue;
+          ElementStep::Share sh{r.owners[k], 0, 0};
+          for (std::size_t q = 0; q < free.size(); ++q) {
+            if (std::size_t(free[q]) / 6 != k) continue;
+            const double share = 1 / (scale[q] * scale[q]);
+            double& to = std::size_t(free[q]) % 6 < 3 ? sh.mass : sh.inertia;
+            to = std::max(to, share);
+          }
+          step.shares.push_back(sh);
         }
-      using Solver = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>;
+      }
+      // The free degrees of freedom scaled by their shares; the others are zero rows and
+      // columns, whose zero eigenvalues do not change the largest.
+      Vec12 sc = Vec12::Zero();
+      for (std::size_t q = 0; q < free.size(); ++q) sc(free[q]) = scale[q];
+      const Mat12 A = sc.asDiagonal() * r.K * sc.asDiagonal();
+      const Mat12 B = sc.asDiagonal() * r.C * sc.asDiagonal();
+      using Solver = Eigen::SelfAdjointEigenSolver<Mat12>;
       const double w2 = std::max(0.0, Solver(A, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
       const double b =
           B.isZero(0) ? 0.0
                       : std::max(0.0, Solver(B, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
       if (w2 > 0 || b > 0) {
         const double element_dt = 2 / (std::sqrt(w2 + b * b) + b);
+        if (per_element) {
+          step.dt = element_dt;
+          per_element->push_back(std::move(step));
+        }
         if (element_dt < dt) {
           dt = element_dt;
           step_limited_by_ = fmt::format("{} element {}", g->type_name(), g->ids[e]);

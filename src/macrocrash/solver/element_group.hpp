@@ -15,6 +15,7 @@
 namespace macrocrash::solver {
 
 using Mat12 = Eigen::Matrix<double, 12, 12>;
+using Vec12 = Eigen::Matrix<double, 12, 1>;
 
 // What the run summary reports of a macro element.
 struct ElementSummary {

@@ -376,7 +376,8 @@ Energies Simulation::energies() const {
   for (const auto& b : barriers_) e.barrier += b.record().energy;
   e.initial = initial_energy_;
   const double others = e.internal + e.wall + e.damping + e.friction + e.barrier;
-  const double supplied = e.initial + e.external_work;
+  e.mass_scaling = scaling_energy_;
+  const double supplied = e.initial + e.external_work + e.mass_scaling;
   // Relative to the largest energy the run has held so far, so that the error of a run that
   // starts from rest is not measured against almost nothing.
   energy_scale_ = std::max({energy_scale_, std::abs(e.initial) + std::abs(e.external_work),

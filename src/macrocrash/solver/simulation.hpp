@@ -35,6 +35,7 @@ struct Energies {
   double kinetic = 0, internal = 0, external_work = 0, wall = 0, damping = 0, friction = 0;
   double barrier = 0;        // stored and dissipated by crushable barriers
   double added_mass = 0;     // kinetic energy carried by mass added by scaling (in kinetic)
+  double mass_scaling = 0;   // kinetic energy given to mass added during the run (supplied)
   double initial = 0;        // total energy at t = 0
   double balance_error = 0;  // relative
 };
@@ -159,9 +160,22 @@ class Simulation {
   };
   std::unique_ptr<elements::JointCoreGroup> joint_cores(
       const model::Model& m, const std::map<int, ElementFrame>& frames) const;
-  double stable_step() const;  // before the safety factor; names what sets it
-  // The step from stable_step(), the wave transit, contacts, dt_scale and max_dt.
-  double choose_step();
+  // An element's own stable step with the node masses shared as in stable_step(), and the
+  // shares of its free nodes' masses (user nodes only: a rigid body's mass is not scaled).
+  struct ElementStep {
+    double dt = 0;
+    struct Share {
+      std::size_t node;
+      double mass, inertia;
+    };
+    std::vector<Share> shares;
+  };
+  // Before the safety factor; names what sets it; each element's step when asked.
+  double stable_step(std::vector<ElementStep>* per_element = nullptr) const;
+  // control.mass_scaling_dt during the run: mass added where crushing has shortened the step.
+  void scale_masses_to(double target);
+  // The step from stable_step() times margin, the wave transit, contacts, dt_scale and max_dt.
+  double choose_step(double margin = 1);
   // Shortens the step when elements have been crushed short enough to need it.
   void follow_shortening();
   std::uint8_t constrained_dofs(std::size_t i) const;  // fixed or prescribed, bit per dof
@@ -230,6 +244,7 @@ class Simulation {
   double time_ = 0, dt_ = 0, dt_prev_ = 0;
   long steps_ = 0;
   double initial_energy_ = 0, added_mass_ = 0, added_inertia_ = 0;
+  double scaling_energy_ = 0;        // kinetic energy given to mass added during the run
   mutable double energy_scale_ = 0;  // largest energy held so far (balance denominator)
   std::vector<std::string> notes_;
   std::string file_;
