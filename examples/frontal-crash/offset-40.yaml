@@ -21,7 +21,8 @@ barriers:
     densification_strain: 0.8
     bumper: {height: 330 mm, offset: [0, -80 mm], depth: 90 mm, plateau_stress: 1.711 MPa, modulus: 100 MPa, densification_strain: 0.8}
 # The barrier is fixed to a rigid block: its face, 540 mm behind the bumper element's, stops
-# what crushes through the honeycomb; only the struck side (y < -180) reaches it.
-walls: [{name: block, point: [-540, 0, 0], normal: [1, 0, 0], surface: sections, friction: 0.3, nodes: [1, 2, 6, 9, 10, 11, 12, 13, 14, 21, 22, 25, 31, 32, 35, 37, 38, 41, 42, 47, 48, 57, 60, 66, 68, 70, 73]}]
+# what crushes through the honeycomb; only the struck side (y < -180) reaches it, and of the
+# bodies the struck-side wheel (node 54).
+walls: [{name: block, point: [-540, 0, 0], normal: [1, 0, 0], surface: sections, friction: 0.3, nodes: [1, 2, 6, 9, 10, 11, 12, 13, 14, 21, 22, 25, 31, 32, 35, 37, 38, 41, 42, 47, 48, 57, 60, 66, 68, 70, 73, 54]}]
 control: {end_time: 150 ms, rotational_mass_scaling: true}
 output: {nodes: [2, 3, 13, 19], elements: [4, 5, 6, 7, 8, 9, 10, 11, 12, 13], history_interval: 0.1 ms, state_interval: 5 ms}

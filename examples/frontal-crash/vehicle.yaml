@@ -110,6 +110,10 @@ nodes:
   51: [1150, 0, 450]
   52: [2300, 0, 350]
   53: [3000, 0, 320]
+  # front wheel centres (rigid bodies wheel_right / wheel_left): 610 mm wheels, 390 mm ahead of
+  # the hinge pillars' centre lines
+  54: [640, -760, 300]
+  55: [640, 760, 300]
 members:
   # front end
   - {id: 1, nodes: [1, 2], type: superbeam, section: bumper, orientation: [0, 0, 1]}
@@ -191,13 +195,27 @@ elements:
   - {id: 104, type: spring, nodes: [16, 28], direction: [1, 0, 0], curve: [[0, 0], [4 mm, 4 kN], [40 mm, 8 kN]]}
   - {id: 105, type: spring, nodes: [16, 28], direction: [0, 1, 0], curve: [[0, 0], [4 mm, 4 kN], [40 mm, 8 kN]]}
   - {id: 106, type: spring, nodes: [16, 28], direction: [0, 0, 1], curve: [[0, 0], [4 mm, 4 kN], [40 mm, 8 kN]]}
+  # the front wheels' suspension: lower control arm and strut to the rail at the kick-down; the
+  # arm's ball joint and bushings give way at about 15 kN (force against elongation, mirrored)
+  - {id: 107, type: spring, nodes: [11, 54], direction: [1, 0, 0], curve: [[0, 0], [5 mm, 10 kN], [300 mm, 15 kN]]}
+  - {id: 108, type: spring, nodes: [11, 54], direction: [0, 1, 0], curve: [[0, 0], [5 mm, 10 kN], [300 mm, 15 kN]]}
+  - {id: 109, type: spring, nodes: [11, 54], direction: [0, 0, 1], curve: [[0, 0], [5 mm, 10 kN], [300 mm, 15 kN]]}
+  - {id: 110, type: spring, nodes: [17, 55], direction: [1, 0, 0], curve: [[0, 0], [5 mm, 10 kN], [300 mm, 15 kN]]}
+  - {id: 111, type: spring, nodes: [17, 55], direction: [0, 1, 0], curve: [[0, 0], [5 mm, 10 kN], [300 mm, 15 kN]]}
+  - {id: 112, type: spring, nodes: [17, 55], direction: [0, 0, 1], curve: [[0, 0], [5 mm, 10 kN], [300 mm, 15 kN]]}
+  # the knuckle's steering (tie rod) and camber (strut) about z and x: 2 kN m at 0.02 rad, then
+  # the tie rod and the strut mount give way (moment in kN mm against rad, mirrored)
+  - {id: 113, type: spring, nodes: [11, 54], rotational: true, direction: [0, 0, 1], curve: [[0, 0], [0.02, 2000], [1, 3000]]}
+  - {id: 114, type: spring, nodes: [11, 54], rotational: true, direction: [1, 0, 0], curve: [[0, 0], [0.02, 2000], [1, 3000]]}
+  - {id: 115, type: spring, nodes: [17, 55], rotational: true, direction: [0, 0, 1], curve: [[0, 0], [0.02, 2000], [1, 3000]]}
+  - {id: 116, type: spring, nodes: [17, 55], rotational: true, direction: [1, 0, 0], curve: [[0, 0], [0.02, 2000], [1, 3000]]}
   # the rest of the car as masses where they are (README: mass breakdown)
   - {id: 201, type: mass, node: 21, mass: 15 kg}     # radiator, cooling module, headlamp R
   - {id: 202, type: mass, node: 23, mass: 15 kg}     # battery side, headlamp L
   - {id: 203, type: mass, node: 2, mass: 8 kg}       # front fascia, bumper cover R
   - {id: 204, type: mass, node: 3, mass: 8 kg}       # front fascia, bumper cover L
-  - {id: 205, type: mass, node: 11, mass: 45 kg}     # front wheel, brake, knuckle, strut R
-  - {id: 206, type: mass, node: 17, mass: 45 kg}     # front wheel, brake, knuckle, strut L
+  - {id: 205, type: mass, node: 11, mass: 20 kg}     # strut, control arm, drive shaft R
+  - {id: 206, type: mass, node: 17, mass: 20 kg}     # strut, control arm, drive shaft L
   - {id: 207, type: mass, node: 22, mass: 25 kg}     # fender, hood half, strut tower R
   - {id: 208, type: mass, node: 24, mass: 25 kg}     # fender, hood half, strut tower L
   - {id: 209, type: mass, node: 32, mass: 30 kg}     # dash panel, instrument panel, steering R
@@ -246,6 +264,25 @@ rigid_bodies:
     contact:
       box: {centre: [650, 0, 500], half_sizes: [200, 280, 200]}
       crush: [[0, 0], [10 mm, 60 kN], [60 mm, 80 kN], [90 mm, 600 kN]]
+      stiffness: 100 kN/mm
+  # Front wheels: tyre, rim, brake disc and hub, 25 kg each. Pushed back by the barrier they
+  # load the hinge pillar and the sill: the tyre deflects to its rim (about 80 mm at up to
+  # 10 kN), then the rim crushes, then the hub and brake block.
+  - name: wheel_right
+    nodes: [54]
+    mass: 25 kg
+    inertia: [0.8 kg*m^2, 1.1 kg*m^2, 0.8 kg*m^2]
+    contact:
+      box: {centre: [640, -760, 300], half_sizes: [300, 100, 300]}
+      crush: [[0, 0], [80 mm, 10 kN], [150 mm, 50 kN], [200 mm, 300 kN]]
+      stiffness: 100 kN/mm
+  - name: wheel_left
+    nodes: [55]
+    mass: 25 kg
+    inertia: [0.8 kg*m^2, 1.1 kg*m^2, 0.8 kg*m^2]
+    contact:
+      box: {centre: [640, 760, 300], half_sizes: [300, 100, 300]}
+      crush: [[0, 0], [80 mm, 10 kN], [150 mm, 50 kN], [200 mm, 300 kN]]
       stiffness: 100 kN/mm
 parts:
   bumper: [1, 2, 3]

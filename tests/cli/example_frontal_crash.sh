@@ -36,7 +36,7 @@ def points(case, only=None):
     return out
 # The nodes the offset case's rigid block may meet (offset-40.yaml, walls: block).
 block_nodes = {1, 2, 6, 9, 10, 11, 12, 13, 14, 21, 22, 25, 31, 32, 35, 37, 38, 41, 42, 47, 48, 57,
-               60, 66, 68, 70, 73}
+               60, 66, 68, 70, 73, 54}
 def dot(a, b): return sum(x * y for x, y in zip(a, b))
 for case, v0, surfaces in [("full-frontal", 56 / 3.6, {"wall": ((1, 0, 0), (0, 0, 0))}),
                            ("offset-40", 64 / 3.6, {"block": ((1, 0, 0), (-540, 0, 0))}),
@@ -69,12 +69,18 @@ for case, v0, surfaces in [("full-frontal", 56 / 3.6, {"wall": ((1, 0, 0), (0, 0
         if parts["front_rail_right"] < 10 * parts["front_rail_left"]:
             p.append(f"struck rail {parts['front_rail_right']:.0f} J, other {parts['front_rail_left']:.0f} J")
     if case == "angled-30":
-        if parts["front_rail_left"] <= parts["front_rail_right"] or parts["crash_box_left"] <= parts["crash_box_right"]:
-            p.append(f"left side did not take more: {parts}")
+        # The wall meets the left side first: its crash box starts crushing first, and its rail
+        # takes the most (both boxes end compacted, so their energies are alike).
+        rows = list(csv.DictReader(open(f"{work}/{case}/history.csv")))
+        def starts(element):
+            return next(float(r["time_ms"]) for r in rows if float(r[f"element{element}_crush_mm"]) > 10)
+        if not starts(5) < starts(4):
+            p.append(f"the left crash box began at {starts(5):.1f} ms, the right at {starts(4):.1f} ms")
+        if parts["front_rail_left"] <= 2 * parts["front_rail_right"]:
+            p.append(f"left rail did not take twice the right's: {parts}")
         if max(s["elements"][e]["max_bending_rotation_deg"] for e in ["10", "11", "12"]) < 10:
             p.append("no hinge of the left rail turned 10 degrees")
         # The line between the seats' floor nodes 13 and 19 (900 mm apart across the car).
-        rows = list(csv.DictReader(open(f"{work}/{case}/history.csv")))
         yaw = max((math.degrees(math.atan2(float(r["node19_ux_mm"]) - float(r["node13_ux_mm"]),
                                            900 + float(r["node19_uy_mm"]) - float(r["node13_uy_mm"])))
                    for r in rows), key=abs)

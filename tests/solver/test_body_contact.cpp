@@ -51,6 +51,35 @@ TEST(BodyContact, BoxDroppedOnAWallStopsAtTheCrushDistance) {
   EXPECT_LT(worst, 0.01);
 }
 
+TEST(BodyContact, AWallThatListsItsNodesMeetsOnlyTheBodiesThatHaveOne) {
+  // The body of the test above over two floors 10 mm apart, each listing nodes: the upper one
+  // lists another body's node, so this body passes it and lands on the lower one, which lists
+  // one of this body's nodes (a barrier's backing block behind the struck side, met by the
+  // struck side's wheel and not by the engine). The same crush as above, 10 mm lower.
+  const auto m = testing::model_from(
+      "nodes: {1: [-10, 0, 0], 2: [10, 0, 0], 3: [500, 0, 0], 4: [520, 0, 0]}\n"
+      "rigid_bodies:\n"
+      "  - {name: engine, nodes: [1, 2], mass: 100 kg, inertia: [1e6, 2e6, 3e6],\n"
+      "     contact: {box: {centre: [0, 0, 0], half_sizes: [100, 80, 50]},\n"
+      "               crush: [[0, 0], [1 mm, 50 kN], [100 mm, 50 kN]]}}\n"
+      "  - {name: other, nodes: [3, 4], mass: 10 kg, inertia: [1e5, 1e5, 1e5]}\n"
+      "initial_velocity: [{nodes: [1, 2], velocity: [0, 0, -5 m/s]}]\n"
+      "walls: [{name: upper, point: [0, 0, -50], normal: [0, 0, 1], nodes: [3]},\n"
+      "        {name: lower, point: [0, 0, -60], normal: [0, 0, 1], nodes: [2]}]\n"
+      "control: {end_time: 20, max_dt: 0.002}\n",
+      "listed_walls");
+  Simulation sim(m);
+  double lowest = 0;
+  while (sim.time() < 20) {
+    sim.compute();
+    sim.advance();
+    lowest = std::min(lowest, sim.nodes().x[sim.rigid_body_node(0)].z());
+  }
+  EXPECT_NEAR(-lowest, 10 + 25.5, 0.01 * 25.5);
+  EXPECT_EQ(sim.walls()[0].impulse, 0.0);
+  EXPECT_NEAR(sim.walls()[1].impulse, 570.7, 0.01 * 570.7);
+}
+
 // A 600 mm beam along y pinned at y = -300 and y = 300, and a 20 kg body pushed into it with
 // 5 kN along -x, its `contact` (a box or sphere centred on its centre of mass) at y = `y`;
 // mass damping brings it to rest. Returns the supports' x reactions, where the body's centre

@@ -100,6 +100,11 @@ void Simulation::body_contact() {
     // the force acts at the deepest points' middle (a face landing flat is pushed at its centre).
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       const model::Wall& wall = walls_[w].spec;
+      // A wall that lists its nodes meets the bodies that have one of them (a barrier's backing
+      // block behind the struck side only).
+      bool meets = wall.nodes.empty();
+      for (std::size_t node : rigid_[s.body].slaves) meets = meets || walls_[w].applies[node];
+      if (!meets) continue;
       const Vec3 plane = wall.point + time_ * wall.velocity;
       double deepest = -std::numeric_limits<double>::infinity();
       for (const Vec3& p : points) deepest = std::max(deepest, (plane - p).dot(wall.normal));
@@ -130,18 +135,40 @@ void Simulation::body_contact() {
     depth_sum_.assign(s.members.size(), 0.0);
     const double spacing =
         0.5 * (s.sphere ? s.radius : std::min({s.half[0], s.half[1], s.half[2]}));
-    const double reach = s.sphere ? s.radius : s.half.norm();
+    // The box's (sphere's) extent along the global axes: most members are nowhere near it.
+    const Vec3 extent = s.sphere ? Vec3::Constant(s.radius) : Vec3(A.cwiseAbs() * s.half);
     for (std::size_t g = 0; g < segments_.size(); ++g) {
       const ContactSegment& seg = segments_[g];
       if (rigid_of_[seg.a] == int(s.body) || rigid_of_[seg.b] == int(s.body)) continue;
       const Vec3 xa = nodes_.x[seg.a], xb = nodes_.x[seg.b];
-      // Far from the body: no sample can be inside.
+      const Vec3 grown = extent + Vec3::Constant(seg.radius);
+      if (((xa.cwiseMin(xb) - centre).array() > grown.array()).any() ||
+          ((centre - xa.cwiseMax(xb)).array() > grown.array()).any())
+        continue;
       const Vec3 d = xb - xa;
       const double L = d.norm();
-      const double t_near = L > 0 ? std::clamp((centre - xa).dot(d) / (L * L), 0.0, 1.0) : 0.0;
-      if ((xa + t_near * d - centre).norm() > reach + seg.radius) continue;
+      // Only the part of the segment within the box grown by the section's radius (the
+      // sphere's bounding box) can hold a sample inside: the segment clipped to those slabs in
+      // the box's axes. A sample outside them has a negative penetration and would count for
+      // nothing, so the samples taken are the same as along the whole segment.
+      const Vec3 qa = A.transpose() * (xa - centre), qd = A.transpose() * d;
+      double t0 = 0, t1 = 1;
+      for (int i = 0; i < 3 && t0 <= t1; ++i) {
+        const double limit = (s.sphere ? s.radius : s.half[i]) + seg.radius;
+        if (std::abs(qd[i]) < 1e-12 * (1 + L)) {
+          if (std::abs(qa[i]) > limit) t1 = -1;
+          continue;
+        }
+        double ta = (-limit - qa[i]) / qd[i], tb = (limit - qa[i]) / qd[i];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+      }
+      if (t0 > t1) continue;
       const int n = std::clamp(int(std::ceil(L / spacing)), 1, 64);
-      for (int j = 0; j <= n; ++j) {
+      const int first = std::max(0, int(std::ceil(t0 * n - 1e-9)));
+      const int last = std::min(n, int(std::floor(t1 * n + 1e-9)));
+      for (int j = first; j <= last; ++j) {
         const double t = double(j) / n;
         const Vec3 p = xa + t * d;
         double depth;
