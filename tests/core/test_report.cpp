@@ -147,27 +147,35 @@ TEST(Report, TitlesAreEscapedAndTheFolderIsChecked) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Report, DrawsTheWallsAndBarriersInTheFrames) {
-  // A wall at x = 0 facing +x and a barrier's block behind a face at x = -90 (450 mm deep, a
-  // 90 mm bumper in front): in both frames the wall's trace is a line of constant x (its normal
-  // is along x, the views' first axis), and the block with its bumper is three layers of four
-  // corners joined by 4 + 4 + 4 edges on the layers and 4 + 4 between them, 20 in all.
+// A results folder of one state (kVtu) and a short history, with the given summary: the
+// report of it, and the folder removed.
+std::string report_of_one_state(const std::string& name, const std::string& summary) {
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("macrocrash-test-report-walls." + std::to_string(::getpid()));
+                   ("macrocrash-test-report-" + name + "." + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "states");
-  std::ofstream(dir / "summary.json") << R"({"title": "walls", "status": "completed",
-      "walls": {"wall": {"point_mm": [0, 0, 0], "normal": [1, 0, 0],
-                         "velocity_m_per_s": [0, 0, 0]}},
-      "barriers": {"odb": {"point_mm": [-90, 0, 0], "normal": [1, 0, 0], "up": [0, 0, 1],
-                           "width_mm": 1000, "height_mm": 600, "depth_mm": 450,
-                           "bumper_depth_mm": 90}}})";
+  std::ofstream(dir / "summary.json") << summary;
   std::ofstream(dir / "history.csv") << "time_ms,kinetic_J,internal_J\n0,10,0\n1,4,6\n";
   std::ofstream(dir / "states" / "state_0000.vtu") << kVtu;
   std::ofstream(dir / "states.pvd")
       << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n"
          "<DataSet timestep=\"0\" file=\"states/state_0000.vtu\"/>\n</Collection>\n</VTKFile>\n";
   const std::string html = report_html(dir.string(), {});
+  std::filesystem::remove_all(dir);
+  return html;
+}
+
+TEST(Report, DrawsTheWallsAndBarriersInTheFrames) {
+  // A wall at x = 0 facing +x and a barrier's block behind a face at x = -90 (450 mm deep, a
+  // 90 mm bumper in front): in both frames the wall's trace is a line of constant x (its normal
+  // is along x, the views' first axis), and the block with its bumper is three layers of four
+  // corners joined by 4 + 4 + 4 edges on the layers and 4 + 4 between them, 20 in all.
+  const std::string html = report_of_one_state("walls", R"({"title": "walls", "status": "completed",
+      "walls": {"wall": {"point_mm": [0, 0, 0], "normal": [1, 0, 0],
+                         "velocity_m_per_s": [0, 0, 0]}},
+      "barriers": {"odb": {"point_mm": [-90, 0, 0], "normal": [1, 0, 0], "up": [0, 0, 1],
+                           "width_mm": 1000, "height_mm": 600, "depth_mm": 450,
+                           "bumper_depth_mm": 90}}})");
   auto paths = [&](const std::string& cls) {
     std::vector<std::string> out;
     for (std::size_t at = html.find("class=\"" + cls + "\" d=\""); at != std::string::npos;
@@ -187,7 +195,33 @@ TEST(Report, DrawsTheWallsAndBarriersInTheFrames) {
     EXPECT_GT(std::abs(y1 - y0), 1000.0) << d;
   }
   for (const std::string& d : barriers) EXPECT_EQ(std::count(d.begin(), d.end(), 'M'), 20) << d;
-  std::filesystem::remove_all(dir);
+}
+
+TEST(Report, DrawsAWallOfFiniteSizeAsItsRectangle) {
+  // A 1000 x 650 mm wall at x = -540 facing +x, up along z: its four edges in each view; seen
+  // from the top (x, y) the rectangle is a line of constant x 1000 mm long, from the side (x, z)
+  // one 650 mm long: at one scale for both views, their lengths are in the ratio 1000 : 650.
+  const std::string html =
+      report_of_one_state("finite", R"({"title": "finite wall", "status": "completed",
+      "walls": {"block": {"point_mm": [-540, 0, 0], "normal": [1, 0, 0], "up": [0, 0, 1],
+                          "size_mm": [1000, 650], "velocity_m_per_s": [0, 0, 0]}}})");
+  std::vector<double> spans;
+  for (std::size_t at = html.find("class=\"wall\" d=\""); at != std::string::npos;
+       at = html.find("class=\"wall\" d=\"", at + 1)) {
+    const std::size_t from = html.find("d=\"", at) + 3;
+    const std::string d = html.substr(from, html.find('"', from) - from);
+    EXPECT_EQ(std::count(d.begin(), d.end(), 'M'), 4) << d;
+    double lo = 1e300, hi = -1e300, xlo = 1e300, xhi = -1e300;
+    for (std::size_t k = 0; (k = d.find_first_of("ML", k)) != std::string::npos; ++k) {
+      double x = 0, y = 0;
+      ASSERT_EQ(std::sscanf(d.c_str() + k + 1, "%lf %lf", &x, &y), 2) << d;
+      lo = std::min(lo, y), hi = std::max(hi, y), xlo = std::min(xlo, x), xhi = std::max(xhi, x);
+    }
+    EXPECT_NEAR(xlo, xhi, 0.11) << d;
+    spans.push_back(hi - lo);
+  }
+  ASSERT_EQ(spans.size(), 2u);
+  EXPECT_NEAR(spans[0] / spans[1], 1000.0 / 650.0, 0.01);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "macrocrash/core/input_error.hpp"
 #include "macrocrash/solver/simulation.hpp"
 #include "model_text.hpp"
+#include "run_to.hpp"
 
 namespace macrocrash {
 namespace {
@@ -203,6 +204,55 @@ TEST(Solver, RigidBodyStopsOnAKinematicWall) {
     if (std::string(tilt) == "0") {
       EXPECT_NEAR(e.wall, e.initial, 1e-6 * e.initial);
       EXPECT_NEAR(sim.walls()[0].impulse, 200 * 15.6, 1e-6 * 3120);
+    }
+  }
+}
+
+// Three 1 kg masses at 10 m/s along -x towards a 200 x 100 mm kinematic wall at x = 0 (centre
+// (0, 0, 0), height along z): one in front of it, one 20 mm beyond its edge in y, and one that
+// passes beside it and then slides across behind its plane (velocity (-10, -4, 0) m/s from
+// y = 160: it crosses x = 0 at y = 120, beyond the edge, and is behind the rectangle from
+// y = 100 on). The first stops dead, impulse 10 N s; the others keep their speed.
+TEST(Solver, AWallOfFiniteSizeStopsOnlyWhatIsInFrontOfIt) {
+  const auto m = testing::model_from(
+      "nodes: {1: [10, 0, 0], 2: [10, 120, 0], 3: [100, 160, 0]}\n"
+      "elements: [{id: 1, type: mass, node: 1, mass: 1 kg}, {id: 2, type: mass, node: 2, mass: 1 "
+      "kg},\n"
+      "           {id: 3, type: mass, node: 3, mass: 1 kg}]\n"
+      "initial_velocity: [{nodes: [1, 2], velocity: [-10 m/s, 0, 0]},\n"
+      "                   {nodes: [3], velocity: [-10 m/s, -4 m/s, 0]}]\n"
+      "walls: [{name: block, point: [0, 0, 0], normal: [1, 0, 0], size: [200 mm, 100 mm], up: "
+      "[0, 0, 1]}]\n"
+      "control: {end_time: 30, max_dt: 0.01}\n",
+      "finite_wall");
+  Simulation sim(m);
+  const double worst = testing::run_to(sim, 30);
+  auto node = [&](int id) { return std::size_t(sim.node_index(id)); };
+  EXPECT_NEAR(sim.nodes().x[node(1)].x(), 0.0, 1e-9);
+  EXPECT_NEAR(sim.velocity(node(1)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(sim.walls()[0].impulse, 10.0, 1e-6);
+  EXPECT_NEAR(sim.nodes().x[node(2)].x(), 10 - 300, 1e-6);
+  EXPECT_NEAR(sim.velocity(node(3)).x(), -10.0, 1e-9);
+  EXPECT_NEAR(sim.velocity(node(3)).y(), -4.0, 1e-9);
+  EXPECT_LT(sim.nodes().x[node(3)].y(), 100 - 1);  // it did go behind the rectangle
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(Solver, AWallOfFiniteSizeNeedsKinematicContactAndAnUpAcrossIt) {
+  const std::string base =
+      "nodes: {1: [10, 0, 0]}\nelements: [{id: 1, type: mass, node: 1, mass: 1 kg}]\n"
+      "control: {end_time: 1}\nwalls: [{point: [0, 0, 0], normal: [1, 0, 0], ";
+  for (const auto& [wall, says] :
+       {std::pair<std::string, std::string>{"size: [200, 100], contact: penalty}]",
+                                            "needs kinematic contact"},
+        {"size: [200, 100], up: [1, 0, 0]}]", "is parallel to the normal"},
+        {"size: [200, -1]}]", "must be positive"},
+        {"up: [0, 0, 1]}]", "only a wall with a 'size' has an 'up'"}}) {
+    try {
+      testing::model_from(base + wall + "\n", "finite_wall_bad");
+      FAIL() << wall << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.message.find(says), std::string::npos) << e.message;
     }
   }
 }

@@ -158,6 +158,10 @@ struct Wall {
   std::vector<int> nodes;                        // empty: every node
   // surface: sections: the wall meets the faces of the beams' sections, not their nodes.
   bool section_faces = false;
+  // A wall of finite size: a width x height rectangle centred on `point`, `up` along its
+  // height (orthogonal to the normal); it meets what lies in front of the rectangle only.
+  double width = 0, height = 0;  // 0: infinite
+  Vec3 up = Vec3::UnitZ();
   Source source;
 };
 

@@ -681,9 +681,9 @@ class ModelReader {
     for (std::size_t i = 0; i < ws.size(); ++i) {
       const std::string key = "walls[" + std::to_string(i) + "]";
       const YAML::Node w = ws[i];
-      in_.expect_map(
-          w, key,
-          {"name", "point", "normal", "friction", "velocity", "contact", "nodes", "surface"});
+      in_.expect_map(w, key,
+                     {"name", "point", "normal", "friction", "velocity", "contact", "nodes",
+                      "surface", "size", "up"});
       Wall wl;
       wl.name = w["name"] ? in_.string(w["name"], key + ".name") : "wall" + std::to_string(i + 1);
       if (!names.insert(wl.name).second) in_.fail(w["name"], key + ".name", "duplicate wall name");
@@ -711,6 +711,25 @@ class ModelReader {
           wl.section_faces = true;
         else if (v != "nodes")
           in_.fail(f, key + ".surface", "expected 'nodes' or 'sections'");
+      }
+      if (const YAML::Node z = w["size"]) {
+        if (wl.contact != ContactKind::kinematic)
+          in_.fail(z, key + ".size", "a wall of finite size needs kinematic contact");
+        // A rectangle of `size: [width, height]` centred on the point, `up` along its height.
+        if (!z.IsSequence() || z.size() != 2)
+          in_.fail(z, key + ".size", "expected [width, height]");
+        wl.width = in_.quantity(z[0], key + ".size", u::kLength);
+        wl.height = in_.quantity(z[1], key + ".size", u::kLength);
+        if (!(wl.width > 0) || !(wl.height > 0))
+          in_.fail(z, key + ".size", "width and height must be positive");
+        Vec3 up = w["up"] ? direction(w["up"], key + ".up") : Vec3(Vec3::UnitZ());
+        up -= up.dot(wl.normal) * wl.normal;
+        if (up.norm() < 1e-6)
+          in_.fail(w["up"] ? w["up"] : z, key + ".up",
+                   "is parallel to the normal: give an 'up' direction across the wall");
+        wl.up = up.normalized();
+      } else if (w["up"]) {
+        in_.fail(w["up"], key + ".up", "only a wall with a 'size' has an 'up'");
       }
       wl.source = source(w, key);
       model_.walls.push_back(wl);

@@ -358,6 +358,14 @@ std::vector<Obstacle> obstacles_of(const json& summary) {
       o.point = *point;
       o.normal = *normal;
       if (const auto v = vec3_of(j, "velocity_m_per_s")) o.velocity = *v;
+      if (o.wall && j.contains("size_mm") && j["size_mm"].is_array() && j["size_mm"].size() == 2) {
+        // A wall of finite size: its rectangle.
+        const auto up = vec3_of(j, "up");
+        if (!up) continue;
+        o.up = *up;
+        o.width = j["size_mm"][0].get<double>();
+        o.height = j["size_mm"][1].get<double>();
+      }
       if (!o.wall) {
         const auto up = vec3_of(j, "up");
         if (!up) continue;
@@ -414,7 +422,15 @@ std::string view_svg(const VtuState& s, const Box& box, int u, int v, double sca
   std::string walls, blocks;
   const int w = 3 - u - v;
   for (const Obstacle& o : obstacles) {
-    if (o.wall) {
+    if (o.wall && o.width > 0) {
+      // A finite wall: the edges of its rectangle where it is at this time.
+      Obstacle at = o;
+      for (int i = 0; i < 3; ++i) at.point[std::size_t(i)] += time_ms * o.velocity[std::size_t(i)];
+      const auto c = block_corners(at);  // layers: bumper_depth = depth = 0, all on the face
+      for (auto [i, j] : {std::pair{4, 5}, {5, 7}, {7, 6}, {6, 4}})
+        walls += fmt::format("M{:.1f} {:.1f}L{:.1f} {:.1f}", px(c[std::size_t(i)]),
+                             py(c[std::size_t(i)]), px(c[std::size_t(j)]), py(c[std::size_t(j)]));
+    } else if (o.wall) {
       const double a = o.normal[std::size_t(u)], b = o.normal[std::size_t(v)];
       if (std::hypot(a, b) < 1e-6) continue;  // a plane seen flat-on shows no trace
       std::array<double, 3> p0 = o.point;

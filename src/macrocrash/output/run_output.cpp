@@ -450,6 +450,10 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
                      {"impulse_N_s", w.impulse},
                      {"contact_start_ms", w.first_contact},
                      {"contact_end_ms", w.last_contact}};
+    if (spec.width > 0) {
+      walls[w.name]["size_mm"] = {spec.width, spec.height};
+      walls[w.name]["up"] = vec_json(spec.up);
+    }
   }
   j["walls"] = walls;
   json barriers = json::object();

@@ -731,7 +731,7 @@ void Simulation::assemble(const model::Model& m) {
     const std::string wall_name =
         w.name.empty() ? std::string("the wall") : "wall '" + w.name + "'";
     for (std::size_t i = 0; i < n_user; ++i) {
-      if (!wall.applies[i] || !active_[i]) continue;
+      if (!wall.applies[i] || !active_[i] || !wall.covers(nodes_.x[i], 0)) continue;
       // A node behind the wall would be thrown out of it with energy that nothing supplied.
       const double gap = (nodes_.x[i] - w.point).dot(w.normal) - wall.reach[i];
       if (gap < -1e-6)

@@ -106,8 +106,11 @@ void Simulation::body_contact() {
       for (std::size_t node : rigid_[s.body].slaves) meets = meets || walls_[w].applies[node];
       if (!meets) continue;
       const Vec3 plane = wall.point + time_ * wall.velocity;
+      // A finite wall: only the box's points in front of its rectangle (the sphere's centre).
       double deepest = -std::numeric_limits<double>::infinity();
-      for (const Vec3& p : points) deepest = std::max(deepest, (plane - p).dot(wall.normal));
+      for (const Vec3& p : points)
+        if (walls_[w].covers(p, time_)) deepest = std::max(deepest, (plane - p).dot(wall.normal));
+      if (!std::isfinite(deepest)) continue;  // off a finite wall's edge
       if (s.sphere) deepest += s.radius;
       if (deepest <= 0 && s.walls[w].deepest == 0) continue;
       const double f = s.walls[w].force(s.crush, s.stiffness, deepest);
@@ -117,7 +120,8 @@ void Simulation::body_contact() {
       int count = 0;
       const double tolerance = 1e-6 * (1 + s.half.norm() + s.radius);
       for (const Vec3& p : points)
-        if ((plane - p).dot(wall.normal) + (s.sphere ? s.radius : 0.0) >= deepest - tolerance) {
+        if (walls_[w].covers(p, time_) &&
+            (plane - p).dot(wall.normal) + (s.sphere ? s.radius : 0.0) >= deepest - tolerance) {
           at += p;
           ++count;
         }

@@ -80,6 +80,8 @@ void Simulation::rigid_wall_contact() {
         for (std::size_t w = 0; w < nw; ++w) {
           const model::Wall& wall = walls_[w].spec;
           if (!walls_[w].applies[s] || wall.contact != model::ContactKind::kinematic) continue;
+          if (!walls_[w].meets(nodes_.x[s], walls_[w].reach[s], time_, dt * vp.norm() + 1))
+            continue;
           const std::size_t c = j * nw + w;
           const Vec3& n = wall.normal;
           const Vec3 u = point_velocity(r);

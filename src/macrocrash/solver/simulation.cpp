@@ -140,6 +140,7 @@ void Simulation::kick_chunk(std::size_t c) {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       const model::Wall& wall = walls_[w].spec;
       if (!walls_[w].applies[i] || wall.contact != model::ContactKind::kinematic) continue;
+      if (!walls_[w].meets(nodes_.x[i], walls_[w].reach[i], time_, dt * vp.norm())) continue;
       const Vec3 n_free = wall.normal.cwiseProduct(free_dirs);
       const double reach = n_free.squaredNorm();  // normal speed per unit of the impulse
       if (reach < 1e-12) continue;                // cannot reach the wall (checked at assembly)

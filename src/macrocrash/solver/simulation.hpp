@@ -143,6 +143,22 @@ class Simulation {
     // Per node: how far its sections stand out from it towards the wall at t = 0 (mm), so that
     // the wall meets the member's face, not its centre line (docs/model-file.md `walls`).
     std::vector<double> reach;
+    // A finite wall meets a point only in front of its rectangle (at time t); an infinite one
+    // every point.
+    bool covers(const Vec3& x, double t) const {
+      if (!(spec.width > 0)) return true;
+      const Vec3 r = x - spec.point - t * spec.velocity;
+      return std::abs(r.dot(spec.up.cross(spec.normal))) <= 0.5 * spec.width &&
+             std::abs(r.dot(spec.up)) <= 0.5 * spec.height;
+    }
+    // The same for a node with its reach, moving `travel` this step: a node already well behind
+    // a finite wall's plane has gone past its edge and is beside it, not on it (kinematic
+    // contact keeps the nodes it meets on the plane).
+    bool meets(const Vec3& x, double reach_i, double t, double travel) const {
+      if (!(spec.width > 0)) return true;
+      const double gap = (x - spec.point - t * spec.velocity).dot(spec.normal) - reach_i;
+      return covers(x, t) && gap >= -(1.0 + travel);
+    }
   };
   struct RigidBody {
     std::size_t master;
