@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,6 +18,7 @@
 #include "../section/test_sections.hpp"
 #include "../solver/model_text.hpp"
 #include "macrocrash/core/input_error.hpp"
+#include "macrocrash/elements/corotational.hpp"
 #include "macrocrash/elements/superbeam.hpp"
 #include "macrocrash/model/beam_section.hpp"
 #include "macrocrash/section/analysis.hpp"
@@ -945,6 +948,36 @@ TEST(SuperBeam, ShorterThanTwoFoldsIsAnInputError) {
   } catch (const InputError& e) {
     EXPECT_NE(e.message.find("4H = 62.95 mm"), std::string::npos) << e.what();
   }
+}
+
+TEST(CorotationalStiffness, TheFactorReproducesTheNodeStiffness) {
+  using elements::ElasticBeam;
+  using elements::Mat6;
+  // An offset, turned beam: K = F^T F to round-off, so that the stable step's 6 x 6 problem
+  // of F F^T has the largest eigenvalue of the 12 x 12 one (docs/derivations.md §6).
+  solver::NodeStore nodes;
+  nodes.resize(2);
+  nodes.x[0] = solver::Vec3(0, 0, 0);
+  nodes.x[1] = solver::Vec3(180, 40, -25);
+  nodes.R[0] = Eigen::AngleAxisd(0.3, solver::Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  nodes.R[1] = Eigen::AngleAxisd(-0.5, solver::Vec3(-2, 1, 1).normalized()).toRotationMatrix();
+  solver::Interface a, b;
+  a.node = 0;
+  a.offset = solver::Vec3(10, 5, -3);
+  b.node = 1;
+  b.offset = solver::Vec3(-8, 2, 6);
+  ElasticBeam p;
+  p.EA = 210 * 300;
+  p.GJ = 81 * 2e5;
+  p.EIy = 210 * 1.5e5;
+  p.EIz = 210 * 0.8e5;
+  const solver::Mat12 K = elements::beam_node_stiffness(nodes, a, b, p, 200);
+  const solver::Mat6x12 F = elements::beam_node_stiffness_factor(nodes, a, b, p, 200);
+  EXPECT_LT((F.transpose() * F - K).norm(), 1e-12 * K.norm());
+  const double k12 = Eigen::SelfAdjointEigenSolver<solver::Mat12>(K).eigenvalues().maxCoeff();
+  const double k6 =
+      Eigen::SelfAdjointEigenSolver<Mat6>(Mat6(F * F.transpose())).eigenvalues().maxCoeff();
+  EXPECT_NEAR(k6, k12, 1e-12 * k12);
 }
 
 }  // namespace

@@ -30,8 +30,13 @@ double stable_dt(const ElasticBeam& p, double L) {
   return 2 / std::sqrt(omega2);
 }
 
-solver::Mat12 beam_node_stiffness(const solver::NodeStore& nodes, const solver::Interface& ia,
-                                  const solver::Interface& ib, const ElasticBeam& p, double L) {
+namespace {
+
+// B: the linearised map from the 12 node displacements and rotations to the local deformations
+// at the current configuration, offsets included.
+Eigen::Matrix<double, 6, 12> deformation_map(const solver::NodeStore& nodes,
+                                             const solver::Interface& ia,
+                                             const solver::Interface& ib) {
   using solver::Mat3;
   using solver::Vec3;
   const Vec3 da = nodes.R[ia.node] * ia.offset, db = nodes.R[ib.node] * ib.offset;
@@ -65,7 +70,22 @@ solver::Mat12 beam_node_stiffness(const solver::NodeStore& nodes, const solver::
   B.block<1, 3>(4, 3) += e3.transpose();
   B.row(5) = -chord_z;
   B.block<1, 3>(5, 9) += e3.transpose();
+  return B;
+}
+
+}  // namespace
+
+solver::Mat12 beam_node_stiffness(const solver::NodeStore& nodes, const solver::Interface& ia,
+                                  const solver::Interface& ib, const ElasticBeam& p, double L) {
+  const Eigen::Matrix<double, 6, 12> B = deformation_map(nodes, ia, ib);
   return B.transpose() * local_stiffness(p, L) * B;
+}
+
+solver::Mat6x12 beam_node_stiffness_factor(const solver::NodeStore& nodes,
+                                           const solver::Interface& ia, const solver::Interface& ib,
+                                           const ElasticBeam& p, double L) {
+  const Eigen::LLT<Mat6> llt(local_stiffness(p, L));
+  return Mat6(llt.matrixL()).transpose() * deformation_map(nodes, ia, ib);
 }
 
 }  // namespace macrocrash::elements

@@ -35,6 +35,11 @@ double stable_dt(const ElasticBeam& p, double L);
 // configuration (docs/derivations.md §6).
 solver::Mat12 beam_node_stiffness(const solver::NodeStore& nodes, const solver::Interface& ia,
                                   const solver::Interface& ib, const ElasticBeam& p, double L);
+// Its factor F = L^T B with K_local = L L^T (Cholesky), so that K = F^T F: the stable step's
+// eigenproblem is then 6 x 6 (the nonzero eigenvalues of F^T F are those of F F^T).
+solver::Mat6x12 beam_node_stiffness_factor(const solver::NodeStore& nodes,
+                                           const solver::Interface& ia, const solver::Interface& ib,
+                                           const ElasticBeam& p, double L);
 
 // Local deformations e = [stretch u, twist, th1y, th2y, th1z, th2z] and generalised forces
 // q = [N, T, M1y, M2y, M1z, M2z] are conjugate: the element's work rate is q . de/dt.
@@ -223,6 +228,12 @@ class CorotationalGroup : public solver::ElementGroup {
                  solver::Mat12& C) const override {
     K = beam_node_stiffness(nodes, interfaces[2 * i], interfaces[2 * i + 1], props[i], length0[i]);
     C.setZero();
+  }
+  bool stiffness_factor(const solver::NodeStore& nodes, std::size_t i,
+                        solver::Mat6x12& F) const override {
+    F = beam_node_stiffness_factor(nodes, interfaces[2 * i], interfaces[2 * i + 1], props[i],
+                                   length0[i]);
+    return true;
   }
   // Adds an element whose ends are the given interfaces (frames set to the element axes).
   void add(int id, const solver::Interface& a, const solver::Interface& b, double length,

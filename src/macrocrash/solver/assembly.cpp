@@ -978,16 +978,19 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
     return d < 3 ? nodes_.mass[o] : nodes_.inertia[o].minCoeff();
   };
   // At most two owners: 12 x 12, fixed size (the step is recomputed as elements shorten, and
-  // mass scaling repeats it).
+  // mass scaling repeats it). A beam's stiffness comes as its factor K = F^T F: its eigenproblem
+  // is then the 6 x 6 one of F F^T, the same nonzero eigenvalues.
   struct Reduced {
     std::vector<std::size_t> owners;
-    Mat12 K, C;
+    bool factored = false;
+    Mat12 K, C;   // unless factored
+    Mat6x12 F;    // when factored: K = F^T F
+    Vec12 stiff;  // the diagonal of K
   };
   auto reduce = [&](const ElementGroup& g, std::size_t e) {
-    Mat12 K, C;
-    g.stiffness(nodes_, e, K, C);
     Reduced r;
     Mat12 G = Mat12::Zero();
+    bool identity = true;
     for (int end = 0; end < 2; ++end) {
       const std::size_t node = g.interfaces[2 * e + std::size_t(end)].node, o = owner(node);
       auto it = std::find(r.owners.begin(), r.owners.end(), o);
@@ -997,11 +1000,21 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
       G.block<6, 6>(6 * end, col).setIdentity();
       const Vec3 arm = nodes_.x[node] - nodes_.x[o];
       G.block<3, 3>(6 * end, col + 3) = -rotation::skew(arm);
+      identity = identity && col == 6 * end && node == o;
     }
     // Columns of a second owner that is not there stay zero: zero rows and columns of K and
     // C, which are never free below.
+    if (g.stiffness_factor(nodes_, e, r.F)) {
+      r.factored = true;
+      if (!identity) r.F = Mat6x12(r.F.lazyProduct(G));
+      r.stiff = r.F.colwise().squaredNorm().transpose();
+      return r;
+    }
+    Mat12 K, C;
+    g.stiffness(nodes_, e, K, C);
     r.K = G.transpose() * K * G;
     r.C = G.transpose() * C * G;
+    r.stiff = r.K.diagonal();
     return r;
   };
   auto frequency = [](double k, double c, double m) {
@@ -1019,7 +1032,8 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
           const double mass = moving_mass(r.owners[k], d);
           const auto j = Eigen::Index(6 * k) + d;
           if (mass > 0)
-            total[6 * r.owners[k] + std::size_t(d)] += frequency(r.K(j, j), r.C(j, j), mass);
+            total[6 * r.owners[k] + std::size_t(d)] +=
+                frequency(r.stiff(j), r.factored ? 0.0 : r.C(j, j), mass);
         }
     }
   double dt = std::numeric_limits<double>::infinity();
@@ -1035,7 +1049,8 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
           const auto j = Eigen::Index(6 * k) + d;
           const double all = total[6 * r.owners[k] + std::size_t(d)];
           if (!(mass > 0) || !(all > 0)) continue;
-          const double share = mass * frequency(r.K(j, j), r.C(j, j), mass) / all;
+          const double share =
+              mass * frequency(r.stiff(j), r.factored ? 0.0 : r.C(j, j), mass) / all;
           if (!(share > 0)) continue;
           free.push_back(j);
           scale.push_back(1 / std::sqrt(share));
@@ -1061,13 +1076,22 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
       // columns, whose zero eigenvalues do not change the largest.
       Vec12 sc = Vec12::Zero();
       for (std::size_t q = 0; q < free.size(); ++q) sc(free[q]) = scale[q];
-      const Mat12 A = sc.asDiagonal() * r.K * sc.asDiagonal();
-      const Mat12 B = sc.asDiagonal() * r.C * sc.asDiagonal();
-      using Solver = Eigen::SelfAdjointEigenSolver<Mat12>;
-      const double w2 = std::max(0.0, Solver(A, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
-      const double b =
-          B.isZero(0) ? 0.0
-                      : std::max(0.0, Solver(B, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+      double w2 = 0, b = 0;
+      if (r.factored) {
+        using Mat6 = Eigen::Matrix<double, 6, 6>;
+        const Mat6x12 M = r.F * sc.asDiagonal();
+        const Mat6 A = M.lazyProduct(M.transpose());
+        w2 = std::max(0.0, Eigen::SelfAdjointEigenSolver<Mat6>(A, Eigen::EigenvaluesOnly)
+                               .eigenvalues()
+                               .maxCoeff());
+      } else {
+        const Mat12 A = sc.asDiagonal() * r.K * sc.asDiagonal();
+        const Mat12 B = sc.asDiagonal() * r.C * sc.asDiagonal();
+        using Solver = Eigen::SelfAdjointEigenSolver<Mat12>;
+        w2 = std::max(0.0, Solver(A, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+        b = B.isZero(0) ? 0.0
+                        : std::max(0.0, Solver(B, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+      }
       if (w2 > 0 || b > 0) {
         const double element_dt = 2 / (std::sqrt(w2 + b * b) + b);
         if (per_element) {

@@ -16,6 +16,7 @@ namespace macrocrash::solver {
 
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 using Vec12 = Eigen::Matrix<double, 12, 1>;
+using Mat6x12 = Eigen::Matrix<double, 6, 12>;
 
 // What the run summary reports of a macro element.
 struct ElementSummary {
@@ -40,6 +41,9 @@ class ElementGroup {
   // the nodes, so offsets are included), at the current configuration. The Iterator bounds the
   // stable step with them from what each node really carries (docs/derivations.md §6).
   virtual void stiffness(const NodeStore& nodes, std::size_t i, Mat12& K, Mat12& C) const = 0;
+  // A factor F of an undamped element's stiffness, K = F^T F, where it has one (a beam's six
+  // deformations): the stable step's eigenproblem is then 6 x 6. False when it has none.
+  virtual bool stiffness_factor(const NodeStore&, std::size_t, Mat6x12&) const { return false; }
   // Called once per step, before the (possibly parallel) updates: state that several elements
   // share, such as the fold count of a member meshed into several SuperBeams, is gathered here.
   virtual void prepare() {}
