@@ -54,14 +54,14 @@ struct CorotationalFrame {
 inline solver::Vec3 quaternion_log(const Eigen::Quaterniond& q) {
   const double w = q.w() >= 0 ? q.w() : -q.w();
   const solver::Vec3 v = q.w() >= 0 ? q.vec() : solver::Vec3(-q.vec());
-  const double n = v.norm();
-  const double x = n / w;
-  if (x < 0.05) {
-    // atan(x)/x by its series: the local rotations of a beam are small, and the series is
-    // exact to round-off here (the next term, x^10/11, is below 1e-14).
-    const double x2 = x * x;
-    return (2 / w * (1 - x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 / 9))))) * v;
+  const double n2 = v.squaredNorm(), inverse_w = 1 / w;
+  const double x2 = n2 * inverse_w * inverse_w;
+  if (x2 < 0.05 * 0.05) {
+    // atan(x)/x by its series (x = |v| / w): the local rotations of a beam are small, and the
+    // series is exact to round-off here (the next term, x^10/11, is below 1e-14).
+    return (2 * inverse_w * (1 - x2 * (1.0 / 3 - x2 * (1.0 / 5 - x2 * (1.0 / 7 - x2 / 9))))) * v;
   }
+  const double n = std::sqrt(n2);
   return (2 * std::atan2(n, w) / n) * v;
 }
 
@@ -83,19 +83,24 @@ inline CorotationalFrame corotational_frame(const solver::NodeStore& nodes,
   const Mat3& Rb = nodes.R[ib.node];
   const Vec3 d = nodes.x[ib.node] + Rb * ib.offset - nodes.x[ia.node] - Ra * ia.offset;
   CorotationalFrame f;
-  f.length = d.norm();
-  f.e1 = d / f.length;
+  // Reciprocal square roots and products rather than divisions: the hot loop's latency.
+  const double inverse_length = 1 / std::sqrt(d.squaredNorm());
+  f.length = d.squaredNorm() * inverse_length;
+  f.e1 = d * inverse_length;
   // The mean of the two section triads is their geodesic midpoint, the normalised sum of their
   // quaternions; the smallest rotation then puts its first axis on the chord. Invariant under
   // any rigid rotation of the element, and free of trigonometric functions (the hot loop).
   const Eigen::Quaterniond qa = nodes.q[ia.node] * ia.frame_q;
   Eigen::Quaterniond qb = nodes.q[ib.node] * ib.frame_q;
   if (qa.dot(qb) < 0) qb.coeffs() = -qb.coeffs();
-  const Eigen::Quaterniond mean((qa.coeffs() + qb.coeffs()).normalized());
-  const Vec3 a0 = mean * Vec3::UnitX();
+  const Eigen::Vector4d sum = qa.coeffs() + qb.coeffs();
+  const Eigen::Quaterniond mean(Eigen::Vector4d(sum * (1 / std::sqrt(sum.squaredNorm()))));
+  // Its first axis, the first column of its rotation matrix.
+  const double w = mean.w(), x = mean.x(), y = mean.y(), z = mean.z();
+  const Vec3 a0(1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y));
   const Vec3 axis = a0.cross(f.e1);  // smallest rotation a0 -> e1: (1 + a0.e1, a0 x e1)
   Eigen::Quaterniond align(1 + a0.dot(f.e1), axis.x(), axis.y(), axis.z());
-  align.normalize();
+  align.coeffs() *= 1 / std::sqrt(align.coeffs().squaredNorm());
   const Eigen::Quaterniond qE = align * mean;
   f.E = qE.toRotationMatrix();
   // The end rotations relative to the frame are accumulated from their step increments (the
