@@ -299,11 +299,13 @@ std::vector<double> box_folding_moment_by_hand(double a, double b, double t, dou
                                                const std::vector<double>& rotations) {
   const double H = r.fold_half_length, C = r.perimeter, Eh = r.fold_energy_hinges,
                Ere = r.fold_energy_rolling + r.fold_energy_extension;
-  // eq. 9.2c-d: crushing resultant per unit length after a crush delta.
+  // eq. 9.2c-d: crushing resultant per unit length after a crush delta: the fold's energy at
+  // the rate of the fold angle while it folds, the travelling hinges once it has closed.
   auto crushing = [&](double delta) {
-    const double alpha = delta >= 2 * H ? pi / 2 : std::acos(1 - delta / (2 * H));
+    if (delta >= 2 * H) return std::min(sy * t, Eh / (pi * H * C));
+    const double alpha = std::acos(1 - delta / (2 * H));
     if (std::sin(alpha) == 0) return sy * t;
-    return std::min(sy * t, (2 * Eh / pi + Ere * std::cos(alpha)) / (2 * H * C * std::sin(alpha)));
+    return std::min(sy * t, 2 * (Eh + Ere) / pi / (2 * H * C * std::sin(alpha)));
   };
   constexpr int kWebStrips = 200;
   std::vector<double> d, len, crush;  // strip distance from the tension flange, length, crush
@@ -383,9 +385,10 @@ TEST(SuperBeam, FoldingMomentOfTwoFlangesIsTheFlangeFoldInClosedForm) {
   // Two flanges of width a at depth b apart (no webs): the tension flange can carry the whole
   // crushing force of the compression flange (at most sigma_y t a), so the pivot stays on it
   // (eq. 9.2f), the compression flange crushes by b theta, and eq. 9.2g is the closed form
-  //   M = a b min(sigma_y t, (2 E_h/pi + E_re cos alpha) / (2 H C sin alpha)),
-  //   cos alpha = max(0, 1 - b theta / 2H),
-  // the flange's roof fold, closed (alpha = pi/2) from theta = 2H/b on.
+  //   M = a b min(sigma_y t, 2 (E_h + E_re) / pi / (2 H C sin alpha)),
+  //   cos alpha = 1 - b theta / 2H,
+  // the flange's roof fold, closed from theta = 2H/b on, where its travelling hinges carry
+  // a b E_h / (pi H C).
   const double a = 60, b = 40, t = 1.5, sy = 0.25;
   section::SectionResult r;
   r.fold_half_length = 15;
@@ -398,16 +401,16 @@ TEST(SuperBeam, FoldingMomentOfTwoFlangesIsTheFlangeFoldInClosedForm) {
   const auto table = elements::folding_moment_table(walls, r, sy);
   for (double deg : {0.0, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0, 40.0, 42.5, 50.0, 90.0, 170.0}) {
     const double theta = deg * pi / 180;
-    const double cos_a = std::max(0.0, 1 - b * theta / 30);
+    const double closure = 30.0 / b;
+    // The table rounds the drop at the closure over one interval (0.7 degrees there).
+    if (std::abs(theta - closure) < 1.0 * pi / 180) continue;
+    const double cos_a = 1 - b * theta / 30;
     const double sin_a = std::sqrt(1 - cos_a * cos_a);
-    const double n =
-        sin_a == 0 ? sy * t : std::min(sy * t, (400 / pi + 400 * cos_a) / (30 * 200 * sin_a));
+    const double n = theta >= closure ? std::min(sy * t, 200 / (pi * 15 * 200))
+                     : sin_a == 0     ? sy * t
+                                      : std::min(sy * t, 2 * 600 / pi / (30 * 200 * sin_a));
     EXPECT_NEAR(table.at(theta, 0, 2)[0] / (a * b * n), 1.0, 5e-3) << deg << " deg";
   }
-  // At the closure the resultant has a kink (its rolling term ends), which the table's linear
-  // interpolation rounds over one interval (0.7 degrees there).
-  const double closure = 30.0 / b;
-  EXPECT_NEAR(table.at(closure, 0, 2)[0] / (a * b * 400 / pi / (30 * 200)), 1.0, 0.015);
 }
 
 TEST(SuperBeam, FoldingMomentOfTheBoxMatchesTheMechanismByHand) {
@@ -426,7 +429,7 @@ TEST(SuperBeam, FoldingMomentOfTheBoxMatchesTheMechanismByHand) {
               2e-3);
   // The hinge starts at the mechanism's state at the collapse (eq. 9.2i): the flange has
   // buckled, so the mechanism is read from the rotation where its moment falls below M_m (the
-  // end of the rigid-plastic flange's squash, about 2.5 degrees) plus the hinge's rotation.
+  // end of the rigid-plastic flange's squash, about 1.4 degrees) plus the hinge's rotation.
   const double Mm = 0.25 * 1.5 * (60 * 40 + 40 * 40 / 2.0);
   const double start = box_collapse_rotation_by_hand(60, 40, 1.5, mat.yield, r, Mm);
   std::printf("measured: collapse rotation %.3f deg (element %.3f)\n", start * 180 / pi,
@@ -434,7 +437,7 @@ TEST(SuperBeam, FoldingMomentOfTheBoxMatchesTheMechanismByHand) {
   // The onset leaves the plateau tangentially, so it is sensitive to the strips and steps of
   // the integration; the moments after it are checked within 2 % below.
   EXPECT_NEAR(p.collapse_rotation[0], start, 0.1 * pi / 180);
-  EXPECT_GT(start, 2 * pi / 180);
+  EXPECT_GT(start, 1 * pi / 180);
   const std::vector<double> degrees{0.5, 2, 5, 10, 20, 30, 40, 60, 90};
   std::vector<double> rotations;
   for (double deg : degrees) rotations.push_back(start + deg * pi / 180);
@@ -706,9 +709,10 @@ TEST(SuperBeam, ClosedFoldResistanceIsThatOfTravellingHingesOfRadiusH) {
   // passing a hinge of radius r bends and unbends the wall, 2 M0 / r per unit area each, so the
   // resultant is 2 M0 / r per unit shortening, least at the largest radius the fold admits, H
   // (docs/derivations.md §9.2, item 4). With the stationary-hinge energy of the section's fold,
-  // E_h = 2 pi M0 C f (theory.md §1.3, the factor f of §2.9), that is E_h / (pi H C), the
-  // resultant a fold has when it closes: the law is continuous there. Checked on the two
-  // flanges' closed form beyond closure (M = a b n_c, the pivot on the tension flange).
+  // E_h = 2 pi M0 C f (theory.md §1.3, the factor f of §2.9), that is E_h / (pi H C), below the
+  // resultant the fold has when it closes, whose rolling and extension end with its folding.
+  // Checked on the two flanges' closed form beyond closure (M = a b n_c, the pivot on the
+  // tension flange).
   const section::SectionSpec spec = rectangle(60, 40, 1.5);
   const material::Material mat = reference_steel();
   const auto r = section::analyse(spec, mat, {});
@@ -729,8 +733,7 @@ TEST(SuperBeam, ClosedFoldResistanceIsThatOfTravellingHingesOfRadiusH) {
   std::printf("measured: rolling radius %.2f mm, H %.2f mm\n", rolling, H);
   for (double deg = 1; deg < 90; deg += 1) {
     const double alpha = deg * pi / 180;
-    const double n_f =
-        (2 * r.fold_energy_hinges / pi + Ere * std::cos(alpha)) / (2 * H * C * std::sin(alpha));
+    const double n_f = 2 * (r.fold_energy_hinges + Ere) / pi / (2 * H * C * std::sin(alpha));
     EXPECT_GT(2 * f * M0 / (rolling * (1 - std::cos(alpha))), n_f) << deg << " deg";
   }
   const double a = 60, b = 40;

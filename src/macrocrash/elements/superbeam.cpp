@@ -257,14 +257,17 @@ FoldingMomentTable folding_moment_table(const std::vector<WallSegment>& walls,
   const double sy = membrane_stress, H = r.fold_half_length, C = r.perimeter;
   const double Eh = r.fold_energy_hinges, Ere = r.fold_energy_rolling + r.fold_energy_extension;
   // docs/derivations.md §9.2, eq. 9.2c-d: the crushing resultant per unit length of a fibre after
-  // a crush delta within its fold, at most its squash resultant; a closed fold (delta >= 2H)
-  // keeps the resistance of its stationary hinges.
+  // a crush delta within its fold, at most its squash resultant. The fibre's share of the fold's
+  // whole energy is paid at the rate of its one kinematic variable, its fold angle (eq. 9.2c);
+  // a closed fold (delta >= 2H) goes on by travelling hinges at the resistance of the stationary
+  // ones.
   auto crushing = [&](double delta, double t) {
     const double squash = sy * t;
     if (H <= 0 || C <= 0) return squash;
-    const double cos_a = std::max(0.0, 1 - delta / (2 * H));
+    if (delta >= 2 * H) return std::min(squash, Eh / (std::numbers::pi * H * C));
+    const double cos_a = 1 - delta / (2 * H);
     const double sin_a = std::sqrt(1 - cos_a * cos_a);
-    const double n = (2 * Eh / std::numbers::pi + Ere * cos_a) / (2 * H * C);
+    const double n = 2 * (Eh + Ere) / std::numbers::pi / (2 * H * C);
     return n >= squash * sin_a ? squash : n / sin_a;
   };
   struct Fibre {
