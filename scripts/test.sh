@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds the release and the ASan+UBSan configurations and runs the
-# whole test suite in both (the whole-vehicle example, two minutes under the sanitizers, in the
-# release pass only). This is the README's test command and what CI runs.
+# whole test suite in both (the whole-vehicle example, two minutes under the sanitizers, and the
+# five long elastic-beam verifications and the roll-up example, half a minute each there, in the
+# release pass only: the same code paths run under the sanitizers in shorter tests). This is the
+# README's test command and what CI runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # The VTK reader test needs python3-vtk9, the report's browser test chromium.

@@ -30,15 +30,20 @@ constexpr double kSquareRateFactor = 0.33;
 // 2H - s, s the height it adds to the compacted stack (§2.7).
 struct FoldFunctional {
   double alpha = 0, beta = 0, gamma = 0;
-  double energy(double H) const { return alpha * std::pow(H, 1.5) + beta + gamma * H * H; }
+  // H^1.5 as H sqrt(H): the mode search evaluates it for every pattern (pow was an eighth of
+  // an analysis).
+  double energy(double H) const { return alpha * H * std::sqrt(H) + beta + gamma * H * H; }
   // Root of d(E/2H)/dH = 0: alpha/2 H^1.5 + gamma H^2 = beta; the left side is convex and
   // increasing, so Newton from the smaller single-term root converges monotonically.
   double optimal_H() const {
     double H = kInf;
-    if (alpha > 0) H = std::min(H, std::pow(2 * beta / alpha, 2.0 / 3.0));
+    if (alpha > 0) {
+      const double root = std::cbrt(2 * beta / alpha);
+      H = std::min(H, root * root);
+    }
     if (gamma > 0) H = std::min(H, std::sqrt(beta / gamma));
     for (int it = 0; it < 50; ++it) {
-      const double f = 0.5 * alpha * std::pow(H, 1.5) + gamma * H * H - beta;
+      const double f = 0.5 * alpha * H * std::sqrt(H) + gamma * H * H - beta;
       const double df = 0.75 * alpha * std::sqrt(H) + 2 * gamma * H;
       const double step = f / df;
       H -= step;
@@ -469,7 +474,7 @@ SectionResult analyse(const SectionSpec& spec, const material::Material& mat,
     r.folding_model = "Superfolding Elements (docs/derivations.md §2)";
     const auto& f = modes.functional;
     r.fold_energy_hinges = sigma_e * f.beta;
-    r.fold_energy_rolling = sigma_e * f.alpha * std::pow(H, 1.5);
+    r.fold_energy_rolling = sigma_e * f.alpha * H * std::sqrt(H);
     r.fold_energy_extension = sigma_e * f.gamma * H * H;
 
     // Element results: each element gets its sectors' energy and its arms' hinge energy.
