@@ -1085,9 +1085,11 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
                                .eigenvalues()
                                .maxCoeff());
       } else {
-        const Mat12 A = sc.asDiagonal() * r.K * sc.asDiagonal();
-        const Mat12 B = sc.asDiagonal() * r.C * sc.asDiagonal();
-        using Solver = Eigen::SelfAdjointEigenSolver<Mat12>;
+        // Dynamic size: a fixed 12 x 12 solver took a minute to compile, for the few springs,
+        // dampers and joint cores that come this way.
+        const Eigen::MatrixXd A = sc.asDiagonal() * r.K * sc.asDiagonal();
+        const Eigen::MatrixXd B = sc.asDiagonal() * r.C * sc.asDiagonal();
+        using Solver = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>;
         w2 = std::max(0.0, Solver(A, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
         b = B.isZero(0) ? 0.0
                         : std::max(0.0, Solver(B, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
