@@ -63,6 +63,13 @@ void Simulation::assemble_body_contacts(const model::Model& m) {
     skin.crush = c.crush;
     skin.stiffness = c.stiffness;
     skin.walls.assign(walls_.size(), {});
+    // A wall that lists its nodes meets the bodies that have one of them (a barrier's backing
+    // block behind the struck side only).
+    for (const Wall& w : walls_) {
+      bool meets = w.spec.nodes.empty();
+      for (std::size_t node : rigid_[r].slaves) meets = meets || w.applies[node];
+      skin.meets_wall.push_back(meets);
+    }
     skin.members.assign(member_of.size(), {});
     skin.record.name = rb.name;
     skins_.push_back(std::move(skin));
@@ -100,16 +107,16 @@ void Simulation::body_contact() {
     // the force acts at the deepest points' middle (a face landing flat is pushed at its centre).
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       const model::Wall& wall = walls_[w].spec;
-      // A wall that lists its nodes meets the bodies that have one of them (a barrier's backing
-      // block behind the struck side only).
-      bool meets = wall.nodes.empty();
-      for (std::size_t node : rigid_[s.body].slaves) meets = meets || walls_[w].applies[node];
-      if (!meets) continue;
+      if (!s.meets_wall[w]) continue;
       const Vec3 plane = wall.point + time_ * wall.velocity;
       // A finite wall: only the box's points in front of its rectangle (the sphere's centre).
+      unsigned covered = 0;  // bit k: point k
       double deepest = -std::numeric_limits<double>::infinity();
-      for (const Vec3& p : points)
-        if (walls_[w].covers(p, time_)) deepest = std::max(deepest, (plane - p).dot(wall.normal));
+      for (std::size_t k = 0; k < points.size(); ++k)
+        if (walls_[w].covers(points[k], time_)) {
+          covered |= 1u << k;
+          deepest = std::max(deepest, (plane - points[k]).dot(wall.normal));
+        }
       if (!std::isfinite(deepest)) continue;  // off a finite wall's edge
       if (s.sphere) deepest += s.radius;
       if (deepest <= 0 && s.walls[w].deepest == 0) continue;
@@ -119,10 +126,11 @@ void Simulation::body_contact() {
       Vec3 at = Vec3::Zero();
       int count = 0;
       const double tolerance = 1e-6 * (1 + s.half.norm() + s.radius);
-      for (const Vec3& p : points)
-        if (walls_[w].covers(p, time_) &&
-            (plane - p).dot(wall.normal) + (s.sphere ? s.radius : 0.0) >= deepest - tolerance) {
-          at += p;
+      for (std::size_t k = 0; k < points.size(); ++k)
+        if ((covered >> k & 1u) &&
+            (plane - points[k]).dot(wall.normal) + (s.sphere ? s.radius : 0.0) >=
+                deepest - tolerance) {
+          at += points[k];
           ++count;
         }
       at /= double(count);

@@ -34,7 +34,10 @@ struct BodySkin {
   double radius = 0;
   Curve crush;
   double stiffness = 0;
-  std::vector<SkinContact> walls;    // per wall
+  std::vector<SkinContact> walls;  // per wall
+  // Per wall: whether it meets this body (a wall that lists its nodes meets the bodies that
+  // have one of them), fixed at assembly.
+  std::vector<char> meets_wall;
   std::vector<SkinContact> members;  // per member that can enter it
   BodySkinRecord record;
 };
