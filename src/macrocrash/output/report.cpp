@@ -422,10 +422,13 @@ std::string view_svg(const VtuState& s, const Box& box, int u, int v, double sca
   std::string walls, blocks;
   const int w = 3 - u - v;
   for (const Obstacle& o : obstacles) {
-    if (o.wall && o.width > 0) {
-      // A finite wall: the edges of its rectangle where it is at this time.
-      Obstacle at = o;
+    // A wall where it is at this time.
+    Obstacle at = o;
+    if (o.wall)
       for (int i = 0; i < 3; ++i) at.point[std::size_t(i)] += time_ms * o.velocity[std::size_t(i)];
+    const std::array<double, 3>& p0 = at.point;
+    if (o.wall && o.width > 0) {
+      // A finite wall: the edges of its rectangle.
       const auto c = block_corners(at);  // layers: bumper_depth = depth = 0, all on the face
       for (auto [i, j] : {std::pair{4, 5}, {5, 7}, {7, 6}, {6, 4}})
         walls += fmt::format("M{:.1f} {:.1f}L{:.1f} {:.1f}", px(c[std::size_t(i)]),
@@ -433,8 +436,6 @@ std::string view_svg(const VtuState& s, const Box& box, int u, int v, double sca
     } else if (o.wall) {
       const double a = o.normal[std::size_t(u)], b = o.normal[std::size_t(v)];
       if (std::hypot(a, b) < 1e-6) continue;  // a plane seen flat-on shows no trace
-      std::array<double, 3> p0 = o.point;
-      for (int i = 0; i < 3; ++i) p0[std::size_t(i)] += time_ms * o.velocity[std::size_t(i)];
       const double cu = 0.5 * (box.lo[u] + box.hi[u]), cv = 0.5 * (box.lo[v] + box.hi[v]);
       const double cw = 0.5 * (box.lo[w] + box.hi[w]);
       const double off = a * (cu - p0[std::size_t(u)]) + b * (cv - p0[std::size_t(v)]) +
