@@ -3,7 +3,9 @@
 # whole test suite in both (the whole-vehicle example, two minutes under the sanitizers, and the
 # five long elastic-beam verifications and the roll-up example, half a minute each there, in the
 # release pass only: the same code paths run under the sanitizers in shorter tests). This is the
-# README's test command and what CI runs.
+# README's test command and what CI runs. Both presets build in unity batches of 8 sources
+# (CMakePresets.json): the headers and templates every file includes are compiled once per batch,
+# which halves the build, most of the command's time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # The VTK reader test needs python3-vtk9, the report's browser test chromium.

@@ -17,6 +17,7 @@
 
 #include "../section/test_sections.hpp"
 #include "../solver/model_text.hpp"
+#include "../solver/run_to.hpp"
 #include "macrocrash/core/input_error.hpp"
 #include "macrocrash/elements/corotational.hpp"
 #include "macrocrash/elements/superbeam.hpp"
@@ -35,11 +36,7 @@ using testing::circle;
 using testing::rectangle;
 constexpr double pi = std::numbers::pi;
 
-const SuperBeamGroup& superbeams(const Simulation& sim) {
-  for (const auto& g : sim.groups())
-    if (auto* s = dynamic_cast<const SuperBeamGroup*>(g.get())) return *s;
-  throw std::runtime_error("no superbeams");
-}
+using testing::superbeams;
 
 material::Material mild_steel(bool rate) {
   material::Material m;

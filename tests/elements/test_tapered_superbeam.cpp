@@ -12,6 +12,7 @@
 
 #include "../section/test_sections.hpp"
 #include "../solver/model_text.hpp"
+#include "../solver/run_to.hpp"
 #include "macrocrash/core/input_error.hpp"
 #include "macrocrash/elements/superbeam.hpp"
 #include "macrocrash/section/analysis.hpp"
@@ -23,11 +24,7 @@ namespace {
 using elements::SuperBeamGroup;
 using solver::Simulation;
 
-const SuperBeamGroup& superbeams(const Simulation& sim) {
-  for (const auto& g : sim.groups())
-    if (auto* s = dynamic_cast<const SuperBeamGroup*>(g.get())) return *s;
-  throw std::runtime_error("no superbeams");
-}
+using testing::superbeams;
 
 // The crash box of the issue: 50 x 50 x 1.2 mm at the crushed end (node 2) widening to
 // 70 x 70 x 1.6 mm at the fixed end (node 1), 250 mm long.

@@ -18,6 +18,7 @@
 #include "macrocrash/section/analysis.hpp"
 #include "macrocrash/solver/simulation.hpp"
 #include "model_text.hpp"
+#include "run_to.hpp"
 
 namespace macrocrash {
 namespace {
@@ -154,11 +155,7 @@ TEST(Issue9StableStep, OffsetBeamRunsStableToTheHandDeflection) {
 // A member of several SuperBeams (item 2): the 54 x 54 x 1.4 mm mild-steel tube, 300 mm along
 // z, crushed at node 2 by -1 m/s for 200 ms, only the axial motion free.
 
-const elements::SuperBeamGroup& superbeams(const Simulation& sim) {
-  for (const auto& g : sim.groups())
-    if (auto* s = dynamic_cast<const elements::SuperBeamGroup*>(g.get())) return *s;
-  throw std::runtime_error("no superbeams");
-}
+using testing::superbeams;
 
 std::string crushed_member(int elements, bool trigger) {
   return std::string(kSteel) +

@@ -15,7 +15,6 @@ namespace macrocrash::section {
 namespace {
 
 using std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Effective crushing distance of the circular tube's diamond mode, from Abramowicz & Jones'
 // square-tube experiments (theory.md §1.4, [K]); the Superfolding Elements use the fold-stack

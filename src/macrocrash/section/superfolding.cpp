@@ -11,7 +11,6 @@ namespace macrocrash::section {
 namespace {
 
 using std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Wierzbicki & Abramowicz (1983) square-corner values as quoted with their eqs. (7.1)-(7.4)
 // (theory.md §1.3, [K2]): A1 = 32 I1 = 18.56, A3 = 8 I3 = 8.91 for the four corners of a square

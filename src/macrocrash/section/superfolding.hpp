@@ -3,11 +3,15 @@
 // derived element (docs/derivations.md §2), and the decomposition of a wall graph into them.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "macrocrash/section/geometry.hpp"
 
 namespace macrocrash::section {
+
+// The energy of a mechanism that cannot form (a flat sector that would have to roll).
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 enum class FoldMode { asymmetric_inextensional, symmetric_extensional };
 const char* fold_mode_name(FoldMode m);
