@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <numbers>
 
 #include "macrocrash/core/cfc_filter.hpp"
@@ -14,6 +16,15 @@
 
 namespace macrocrash::output {
 namespace {
+
+// Ten significant digits, as printf's %.10g (what fmt's "{:.10g}" writes, by its slow exact
+// path: to_chars gives the same characters several times faster, and the history and the states
+// are most of a short run's time).
+void append_number(std::string& s, double x) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 10);
+  s.append(buffer, end.ptr);
+}
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 nlohmann::json vec_json(const solver::Vec3& v) {
@@ -191,9 +202,15 @@ std::string HistoryRecorder::csv(const std::vector<std::vector<double>>& filtere
   s += "\n";
   for (std::size_t k = 0; k < rows_.size(); ++k) {
     const auto& r = rows_[k];
-    for (std::size_t i = 0; i < r.size(); ++i) s += fmt::format("{}{:.10g}", i ? "," : "", r[i]);
-    for (const auto* f : more) s += fmt::format(",{:.10g}", (*f)[k]);
-    s += "\n";
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i) s += ',';
+      append_number(s, r[i]);
+    }
+    for (const auto* f : more) {
+      s += ',';
+      append_number(s, (*f)[k]);
+    }
+    s += '\n';
   }
   return s;
 }
@@ -205,15 +222,19 @@ std::string vtu(const solver::Simulation& sim) {
       "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n";
   std::size_t cells = 0;
   for (const auto& g : sim.groups()) cells += g->size();
-  s += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, cells);
+  fmt::format_to(std::back_inserter(s), "<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n,
+                 cells);
   auto vectors = [&](const char* name, auto&& value) {
-    s += fmt::format(
-        "<DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" "
-        "format=\"ascii\">\n",
-        name);
+    fmt::format_to(std::back_inserter(s),
+                   "<DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" "
+                   "format=\"ascii\">\n",
+                   name);
     for (std::size_t i = 0; i < n; ++i) {
       const solver::Vec3 v = value(i);
-      s += fmt::format("{:.10g} {:.10g} {:.10g}\n", v.x(), v.y(), v.z());
+      for (int d = 0; d < 3; ++d) {
+        append_number(s, v[d]);
+        s += d < 2 ? ' ' : '\n';
+      }
     }
     s += "</DataArray>\n";
   };
@@ -222,7 +243,7 @@ std::string vtu(const solver::Simulation& sim) {
   vectors("velocity_m_per_s", [&](std::size_t i) { return sim.velocity(i); });
   vectors("rotation_deg", [&](std::size_t i) { return solver::Vec3(sim.rotation(i) * kDeg); });
   s += "<DataArray type=\"Int32\" Name=\"node_id\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < n; ++i) s += fmt::format("{} ", sim.node_id(i));
+  for (std::size_t i = 0; i < n; ++i) fmt::format_to(std::back_inserter(s), "{} ", sim.node_id(i));
   s += "\n</DataArray>\n</PointData>\n<CellData>\n";
   // Cell arrays: the beam's section forces; a spring's force goes in N_kN.
   const std::vector<std::string> names{"N_kN",      "Vy_kN",     "Vz_kN",     "T_kN_mm",
@@ -253,8 +274,12 @@ std::string vtu(const solver::Simulation& sim) {
     }
   }
   auto scalars = [&](const std::string& name, const std::vector<double>& v) {
-    s += fmt::format("<DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">\n", name);
-    for (double x : v) s += fmt::format("{:.10g} ", x);
+    fmt::format_to(std::back_inserter(s),
+                   "<DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">\n", name);
+    for (double x : v) {
+      append_number(s, x);
+      s += ' ';
+    }
     s += "\n</DataArray>\n";
   };
   for (std::size_t k = 0; k < names.size(); ++k) scalars(names[k], data[k]);
@@ -267,22 +292,26 @@ std::string vtu(const solver::Simulation& sim) {
   scalars("rotation2_deg", data[names.size() + 6]);
   scalars("twist_deg", data[names.size() + 7]);
   s += "<DataArray type=\"Int32\" Name=\"element_id\" format=\"ascii\">\n";
-  for (int id : ids) s += fmt::format("{} ", id);
+  for (int id : ids) fmt::format_to(std::back_inserter(s), "{} ", id);
   s += "\n</DataArray>\n<DataArray type=\"Int32\" Name=\"element_type\" format=\"ascii\">\n";
-  for (int t : types) s += fmt::format("{} ", t);
+  for (int t : types) fmt::format_to(std::back_inserter(s), "{} ", t);
   s += "\n</DataArray>\n</CellData>\n<Points>\n<DataArray type=\"Float64\" "
        "NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) {
     const solver::Vec3& x = sim.nodes().x[i];
-    s += fmt::format("{:.10g} {:.10g} {:.10g}\n", x.x(), x.y(), x.z());
+    for (int d = 0; d < 3; ++d) {
+      append_number(s, x[d]);
+      s += d < 2 ? ' ' : '\n';
+    }
   }
   s += "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" "
        "format=\"ascii\">\n";
   for (const auto& g : sim.groups())
     for (std::size_t e = 0; e < g->size(); ++e)
-      s += fmt::format("{} {}\n", g->interfaces[2 * e].node, g->interfaces[2 * e + 1].node);
+      fmt::format_to(std::back_inserter(s), "{} {}\n", g->interfaces[2 * e].node,
+                     g->interfaces[2 * e + 1].node);
   s += "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t c = 1; c <= cells; ++c) s += fmt::format("{} ", 2 * c);
+  for (std::size_t c = 1; c <= cells; ++c) fmt::format_to(std::back_inserter(s), "{} ", 2 * c);
   s += "\n</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for (std::size_t c = 0; c < cells; ++c) s += "3 ";  // VTK_LINE
   s += "\n</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
