@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "../solver/model_text.hpp"
 #include "macrocrash/model/beam_section.hpp"
 #include "macrocrash/solver/simulation.hpp"
+#include "test_sections.hpp"
 
 namespace macrocrash {
 namespace {
@@ -41,6 +43,26 @@ TEST(BeamTorsion, BoxOfTwoOpenPolylinesIsTheClosedBox) {
   EXPECT_NEAR(closed.J / kBoxJ, 1.0, 1e-6);
   EXPECT_NEAR(walls.Zt / kBoxZt, 1.0, 1e-9);
   EXPECT_NEAR(closed.Zt / kBoxZt, 1.0, 1e-9);
+}
+
+// Shear areas (docs/derivations.md §8): a box's shear across a pair of its walls is carried by
+// the other pair, 2 h t; a thin circular tube's is half its area, pi D t / 2 (a skewed wall
+// counts with the square of its direction's component, which integrates round it to that).
+TEST(BeamShear, ShearAreasAreTheWallsAlongTheShear) {
+  const auto b = model::thin_walled_section(testing::rectangle(60, 100, 2));
+  EXPECT_NEAR(b.shear_area_z, 2 * 100 * 2, 1e-9);  // shear along z: the 100 mm walls
+  EXPECT_NEAR(b.shear_area_y, 2 * 60 * 2, 1e-9);
+  const auto c = model::thin_walled_section(testing::circle(60, 1.5));
+  EXPECT_NEAR(c.shear_area_y, std::numbers::pi * 60 * 1.5 / 2, 1e-9);
+  EXPECT_NEAR(c.shear_area_z, c.shear_area_y, 1e-12);
+  SectionSpec octagon;  // 32 sides: the projected walls tend to the circle's half area
+  octagon.shape = Shape::polygon;
+  octagon.sides = 32;
+  octagon.side = 60 * std::sin(std::numbers::pi / 32);
+  octagon.thickness = 1.5;
+  const auto p = model::thin_walled_section(octagon);
+  EXPECT_NEAR(p.shear_area_y / (0.5 * p.area), 1.0, 1e-9);
+  EXPECT_NEAR(p.shear_area_z / (0.5 * p.area), 1.0, 1e-9);
 }
 
 TEST(BeamTorsion, HatWithClosingPlateIsItsCellPlusOpenFlanges) {

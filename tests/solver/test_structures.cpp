@@ -156,19 +156,20 @@ TEST(CrushingSuperBeam, SmallEndMomentsDoNotTurnItsFoldingHinges) {
 }
 
 TEST(RotationalMassScaling, StopsWhereTheLateralModeSetsAShortElementsStep) {
-  // A 100 mm SuperBeam of the front module's bumper (60 x 100 x 2.0 mm): its rotations set its
-  // own step at first; with unbounded rotary inertia the lateral mode of its two half masses
-  // m = 7.85e-6 x 640 x 100 / 2 = 0.2512 kg sets it: w^2 = 2 x 12 EI / (L^3 m), EI = 210 x
-  // 933,333 kN mm^2, w = 136.8 / ms, dt = 2 / w = 0.014615 ms, below L / c = 0.019334 ms. Near
+  // A 100 mm Euler–Bernoulli beam (a generic section, rigid in shear) with the front module's
+  // bumper properties (60 x 100 x 2.0 mm tube: A = 640 mm^2, Iy = 933,333 mm^4): its rotations
+  // set its own step at first; with unbounded rotary inertia the lateral mode of its two half
+  // masses m = 7.85e-6 x 640 x 100 / 2 = 0.2512 kg sets it: w^2 = 2 x 12 EI / (L^3 m), EI = 210
+  // x 933,333 kN mm^2, w = 136.8 / ms, dt = 2 / w = 0.014615 ms, below L / c = 0.019334 ms. Near
   // it dt(J) ~ dt (1 - a / J), so the scaling, which stops when 1.5 times the inertia gains
   // less than 1 % (a / 3J), ends within 3 % below that step (times dt_scale 0.9), with a
   // bounded inertia (it once took 1.5^40 times the physical 0.5 rho L (Iy + Iz) = 535.9 kg mm^2).
   const model::Model m = testing::model_from(
       "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
-      "sections: {bumper: {shape: rectangle, width: 60, height: 100, thickness: 2.0, material: "
-      "steel}}\n"
+      "sections: {bumper: {shape: generic, area: 640, Iy: 933333.3, Iz: 432000, J: 1e6, "
+      "material: steel}}\n"
       "nodes: {1: [0, 0, 0], 2: [0, 100, 0]}\n"
-      "elements: [{type: superbeam, nodes: [1, 2], section: bumper, orientation: [0, 0, 1]}]\n"
+      "elements: [{type: beam, nodes: [1, 2], section: bumper, orientation: [0, 0, 1]}]\n"
       "control: {end_time: 1 ms, rotational_mass_scaling: true}\n",
       "short_bumper");
   const Simulation sim(m);
@@ -179,12 +180,36 @@ TEST(RotationalMassScaling, StopsWhereTheLateralModeSetsAShortElementsStep) {
   EXPECT_GT(sim.added_inertia(), 0.0);
 }
 
+TEST(RotationalMassScaling, AShearFlexibleShortElementReachesTheAxialStep) {
+  // The same bumper as a SuperBeam of its thin-walled section: shear along z is carried by the
+  // two 100 mm webs, A_s = 400 mm^2, G = 80.77 kN/mm^2, so Phi = 12 EI / (G A_s L^2) = 7.28 and
+  // the lateral mode is w^2 = 2 x 12 EI / ((1 + Phi) L^3 m): 2 / w = 0.0421 ms, above L / c. With
+  // shear flexibility a beam's lateral mode is never faster than its axial one (their ratio of
+  // squares is 12 r^2 / L^2 over 1 + 12 r^2 E A / (L^2 G A_s) < G A_s / (E A) < 1), so the step is
+  // the axial transit L / c times dt_scale.
+  const model::Model m = testing::model_from(
+      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+      "sections: {bumper: {shape: rectangle, width: 60, height: 100, thickness: 2.0, material: "
+      "steel}}\n"
+      "nodes: {1: [0, 0, 0], 2: [0, 100, 0]}\n"
+      "elements: [{type: superbeam, nodes: [1, 2], section: bumper, orientation: [0, 0, 1]}]\n"
+      "control: {end_time: 1 ms, rotational_mass_scaling: true}\n",
+      "short_bumper_thin");
+  const Simulation sim(m);
+  const double c = std::sqrt(210 / 7.85e-6);  // mm/ms
+  EXPECT_NEAR(sim.dt() / (0.9 * 100 / c), 1.0, 1e-9);
+  const double phi = 12 * 210 * 933333.3 / (210 / 2.6 * 400 * 100 * 100);
+  EXPECT_NEAR(phi, 7.28, 0.01);
+  EXPECT_GT(2 / std::sqrt(2 * 12 * 210 * 933333.3 / ((1 + phi) * 1e6 * 0.2512)), 100 / c);
+}
+
 TEST(CompactedSuperBeam, TheStepFollowsItsChordAsItIsCrushedShort) {
   // A 200 mm SuperBeam of the bumper section (60 x 100 x 2.0 mm) crushed at 10 m/s to 30 mm, its
   // ends free across. With its rotations held by their (scaled) inertia, its lateral mode is two
   // half masses m = 7.85e-6 x 640 x 200 / 2 = 0.5024 kg on the chord stiffness k = 12 EI /
-  // (L0 L^2) (chord rotation (w2 - w1) / L against end moments built on L0): w^2 = 2 k / m,
-  // EI = 210 x 933,333 kN mm^2. At the start (L = L0) 2 / w = 0.0413 ms; crushed to L it falls
+  // ((1 + Phi) L0 L^2) (chord rotation (w2 - w1) / L against end moments built on L0, with the
+  // webs' shear, Phi = 12 EI / (G A_s L0^2), A_s = 400 mm^2): w^2 = 2 k / m, EI = 210 x 933,333
+  // kN mm^2. At the start (L = L0) 2 / w = 0.0696 ms; crushed to L it falls
   // as L / L0, and a step kept from the start would be far above it (the front rails of
   // examples/frontal-crash went unstable that way at 44 ms). The step must stay within
   // dt_scale x 2 / w at the current chord, and not far below it.
@@ -200,7 +225,10 @@ TEST(CompactedSuperBeam, TheStepFollowsItsChordAsItIsCrushedShort) {
   Simulation sim(m);
   const double dt0 = sim.dt();
   const double EI = 210 * 933333.3, mass = 7.85e-6 * 640 * 200 / 2;
-  auto stable = [&](double L) { return 2 / std::sqrt(2 * 12 * EI / (200 * L * L * mass)); };
+  const double phi = 12 * EI / (210 / 2.6 * 400 * 200 * 200);
+  auto stable = [&](double L) {
+    return 2 / std::sqrt(2 * 12 * EI / ((1 + phi) * 200 * L * L * mass));
+  };
   while (sim.time() < 17 - 1e-9) sim.step();
   const Vec3 a = Vec3(0, 0, 0) + sim.displacement(std::size_t(sim.node_index(1)));
   const Vec3 b = Vec3(200, 0, 0) + sim.displacement(std::size_t(sim.node_index(2)));
@@ -217,7 +245,8 @@ TEST(CompactedSuperBeam, MassScalingHoldsTheStepAndBooksTheEnergyItGives) {
   // the chord has shortened 5 %, the nodes' masses and inertias are raised (1 % over) until the
   // element's stable step times dt_scale is the target over 0.95, so that 5 % more shortening
   // keeps it above the target. Closed form of that step, in the strong plane: lumped masses m
-  // and inertias J at both ends, end moments (EI / L0) [4 2; 2 4] (theta - psi), chord rotation
+  // and inertias J at both ends, end moments (EI / L0 (1 + Phi)) [4+Phi 2-Phi; 2-Phi 4+Phi]
+  // (theta - psi) (Timoshenko, the webs' shear area 400 mm^2), chord rotation
   // psi = (w2 - w1) / L, end shears (M1 + M2) / L; its largest frequency from the 4 x 4
   // problem. Now, crushed past the last raise, dt_scale x 2 / omega must lie between the target
   // and 1.01^0.5 / 0.95 times it. The mass takes the node's velocity (node 2 moves at 10 m/s
@@ -251,11 +280,12 @@ TEST(CompactedSuperBeam, MassScalingHoldsTheStepAndBooksTheEnergyItGives) {
   const double inertia = 0.5 * 7.85e-6 * L0 * (933333.3 + 432000) + sim.added_inertia() / 2;
   // Rows: forces on (w1, theta1, w2, theta2) of unit displacements.
   Eigen::Matrix4d K;
-  const double k = EI / L0;
+  const double phi = 12 * EI / (210 / 2.6 * 400 * L0 * L0), k = EI / (L0 * (1 + phi));
+  const double k_near = (4 + phi) * k, k_far = (2 - phi) * k;
   K << 12 * k / (L * L), 6 * k / L, -12 * k / (L * L), 6 * k / L,   //
-      6 * k / L, 4 * k, -6 * k / L, 2 * k,                          //
+      6 * k / L, k_near, -6 * k / L, k_far,                         //
       -12 * k / (L * L), -6 * k / L, 12 * k / (L * L), -6 * k / L,  //
-      6 * k / L, 2 * k, -6 * k / L, 4 * k;
+      6 * k / L, k_far, -6 * k / L, k_near;
   const Eigen::Vector4d s(1 / std::sqrt(mass), 1 / std::sqrt(inertia), 1 / std::sqrt(mass),
                           1 / std::sqrt(inertia));
   const Eigen::Matrix4d A = s.asDiagonal() * K * s.asDiagonal();
@@ -274,8 +304,10 @@ TEST(CorotationalBeam, StoresTheWorkOfAnEndTurnedFarAboutASkewAxis) {
   // an axis off every section axis, twisting and bending at once. An elastic element stores all
   // the work its end moments do (conservation), exactly up to round-off at any rotation: with the
   // local rotations read as the logarithm of the relative rotation, 1.9 % of it was missing.
-  // About y alone it is the closed form 2 EI theta^2 / L (end moment 4 EI / L theta, the chord
-  // fixed): EI = 210 x 10^4 / 12 kN mm^2, theta = 0.05 x 29 = 1.45 rad: 7,358.75 J.
+  // About y alone it is the closed form (4 + Phi) EI theta^2 / (2 L (1 + Phi)) (end moment
+  // (4 + Phi) EI / (L (1 + Phi)) theta, the chord fixed; Timoshenko, Phi = 12 EI / (G A_s L^2)
+  // with Cowper's A_s = 10 (1 + nu) / (12 + 11 nu) A for the solid square): EI = 210 x 10^4 / 12
+  // kN mm^2, theta = 0.05 x 29 = 1.45 rad: 7,194 J (7,358.75 J without shear).
   for (const char* angular : {"[0.03, 0.05, 0.02]", "[0, 0.05, 0]"}) {
     const model::Model m = testing::model_from(
         std::string("materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 "
@@ -296,7 +328,10 @@ TEST(CorotationalBeam, StoresTheWorkOfAnEndTurnedFarAboutASkewAxis) {
     EXPECT_LT(worst, 1e-6) << angular;
     EXPECT_NEAR(e.internal / e.external_work, 1.0, 1e-6) << angular;
     if (std::string(angular) == "[0, 0.05, 0]") {
-      EXPECT_NEAR(e.internal, 2 * 210 * 1e4 / 12 * 1.45 * 1.45 / 100, 0.01);
+      const double EI = 210 * 1e4 / 12, GAs = 210 / 2.6 * 100 * 13 / 15.3;
+      const double phi = 12 * EI / (GAs * 100 * 100);
+      EXPECT_NEAR(e.internal, (4 + phi) * EI * 1.45 * 1.45 / (2 * 100 * (1 + phi)),
+                  1e-5 * e.internal);
     }
   }
 }

@@ -211,6 +211,37 @@ TEST(Verification, ElasticPerfectlyPlasticCantileverCollapsesAtMpOverL) {
   EXPECT_GT(sim.energies().internal, 0);
 }
 
+// A short deep cantilever deflects by shear as much as by bending: the 60 x 100 x 2 mm tube of
+// the front module's bumper, 200 mm long, with a tip force along z (its 100 mm webs carry it:
+// A_s = 2 x 100 x 2 = 400 mm^2), has Timoshenko's tip deflection P L^3 / 3 EI + P L / G A_s,
+// the shear term 45 % of the bending one. A Timoshenko element is exact for an end load, so one
+// element and five give it alike.
+TEST(Verification, ShortDeepCantileverAddsTheShearDeflection) {
+  const double P = 1, Lc = 200, EIy = 210 * 933333.3, GAs = 210 / 2.6 * 400;
+  const double expected = P * Lc * Lc * Lc / (3 * EIy) + P * Lc / GAs;
+  for (int elements : {1, 5}) {
+    const auto m = testing::model_from(
+        "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+        "sections: {tube: {shape: rectangle, width: 60, height: 100, thickness: 2.0, material: "
+        "steel}}\n"
+        "nodes: {1: [0, 0, 0], 2: [200, 0, 0]}\n"
+        "members: [{nodes: [1, 2], type: beam, section: tube, orientation: [0, 0, 1], plastic: "
+        "false, elements: " +
+            std::to_string(elements) +
+            "}]\n"
+            "fixed: [{nodes: [1], dofs: all}]\n"
+            "loads: [{node: 2, force: [0, 0, -1], ramp: 5}]\n"
+            "control: {end_time: 30, damping: 2}\n",
+        "shear_cantilever");
+    Simulation sim(m);
+    run_to_end(sim, 30);
+    const double tip = -sim.displacement(std::size_t(sim.node_index(2))).z();
+    std::printf("measured: %d elements: tip %.6f mm vs Timoshenko %.6f mm (bending alone %.6f)\n",
+                elements, tip, expected, P * Lc * Lc * Lc / (3 * EIy));
+    EXPECT_NEAR(tip / expected, 1.0, 0.01) << elements << " elements";
+  }
+}
+
 TEST(Verification, RigidRotationBuildsNoStrainEnergy) {
   // A bent beam turned rigidly by 90 degrees about each axis keeps exactly its strain energy,
   // and a straight one gets none.

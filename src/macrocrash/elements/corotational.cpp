@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "macrocrash/core/rotation.hpp"
 
@@ -15,11 +16,13 @@ double stable_dt(const ElasticBeam& p, double L) {
   const double m = 0.5 * p.mass, J = p.rotary_inertia;
   double omega2 = 4 * p.EA / (L * p.mass);                   // axial: (2c/L)^2
   if (J > 0) omega2 = std::max(omega2, 2 * p.GJ / (L * J));  // torsion
-  for (double EI : {p.EIy, p.EIz}) {
+  // Per bending plane the Timoshenko element of (w1, theta1, w2, theta2) (local_stiffness).
+  for (const auto& [EI, GA] : {std::pair{p.EIy, p.GAz}, std::pair{p.EIz, p.GAy}}) {
+    const double phi = shear_parameter(EI, GA, L);
+    const double a = (4 + phi) * L * L, c = (2 - phi) * L * L;
     Eigen::Matrix4d K;
-    K << 12, 6 * L, -12, 6 * L, 6 * L, 4 * L * L, -6 * L, 2 * L * L, -12, -6 * L, 12, -6 * L, 6 * L,
-        2 * L * L, -6 * L, 4 * L * L;
-    K *= EI / (L * L * L);
+    K << 12, 6 * L, -12, 6 * L, 6 * L, a, -6 * L, c, -12, -6 * L, 12, -6 * L, 6 * L, c, -6 * L, a;
+    K *= EI / (L * L * L * (1 + phi));
     const Eigen::Vector4d s(1 / std::sqrt(m), 1 / std::sqrt(J), 1 / std::sqrt(m), 1 / std::sqrt(J));
     const Eigen::Matrix4d A = s.asDiagonal() * K * s.asDiagonal();
     omega2 =

@@ -21,10 +21,20 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 // What every beam-like element has: elastic resultant stiffnesses and its lumped masses.
 struct ElasticBeam {
   double EA = 0, GJ = 0, EIy = 0, EIz = 0;  // kN, kN*mm^2
-  double mass = 0;                          // kg, element mass
-  double rotary_inertia = 0;                // kg*mm^2, lumped at each end (isotropic)
-  double wave_speed = 0;                    // mm/ms
+  // Transverse shear stiffnesses G A_s (kN) of the two bending planes: GAz, shear along local
+  // z, goes with EIy (rotations about y); GAy with EIz. 0: rigid in shear (Euler–Bernoulli).
+  double GAz = 0, GAy = 0;
+  double mass = 0;            // kg, element mass
+  double rotary_inertia = 0;  // kg*mm^2, lumped at each end (isotropic)
+  double wave_speed = 0;      // mm/ms
 };
+
+// Timoshenko's shear parameter of a bending plane, Phi = 12 EI / (G A_s L^2): the share of a
+// transverse end load's deflection that is shear over the bending share (docs/derivations.md §8,
+// "Shear flexibility").
+inline double shear_parameter(double EI, double GA, double L) {
+  return GA > 0 ? 12 * EI / (GA * L * L) : 0.0;
+}
 
 // Stable step of one element of length L with its own lumped masses.
 double stable_dt(const ElasticBeam& p, double L);
@@ -143,49 +153,60 @@ inline Eigen::Vector2d corotational_forces(const solver::NodeStore& nodes,
   return {shear.dot(f.E.col(1)), shear.dot(f.E.col(2))};
 }
 
-// Euler–Bernoulli stiffness of the local deformations: q = K e.
+// Stiffness of the local deformations, q = K e: per bending plane the end moments of the end
+// rotations relative to the chord of a Timoshenko beam, (EI / L (1 + Phi)) [4+Phi 2-Phi;
+// 2-Phi 4+Phi] (Przemieniecki, "Theory of Matrix Structural Analysis", 1968, §5.6, in the chord
+// frame; Phi = 0 is Euler–Bernoulli's (EI/L) [4 2; 2 4]).
 inline Mat6 local_stiffness(const ElasticBeam& p, double L) {
   Mat6 K = Mat6::Zero();
   K(0, 0) = p.EA / L;
   K(1, 1) = p.GJ / L;
-  K(2, 2) = K(3, 3) = 4 * p.EIy / L;
-  K(2, 3) = K(3, 2) = 2 * p.EIy / L;
-  K(4, 4) = K(5, 5) = 4 * p.EIz / L;
-  K(4, 5) = K(5, 4) = 2 * p.EIz / L;
+  const double py = shear_parameter(p.EIy, p.GAz, L), pz = shear_parameter(p.EIz, p.GAy, L);
+  const double ky = p.EIy / (L * (1 + py)), kz = p.EIz / (L * (1 + pz));
+  K(2, 2) = K(3, 3) = (4 + py) * ky;
+  K(2, 3) = K(3, 2) = (2 - py) * ky;
+  K(4, 4) = K(5, 5) = (4 + pz) * kz;
+  K(4, 5) = K(5, 4) = (2 - pz) * kz;
   return K;
 }
 
-// K^-1 dq written out (the inverse of local_stiffness): each 2 x 2 bending block
-// (EI/L) [4 2; 2 4] inverts to (L / 6 EI) [2 -1; -1 2]. The plastic deformation of a return
-// is this of the force it took off; a general factorisation of K each flowing step cost more
-// than the element's kinematics.
+// K^-1 dq written out (the inverse of local_stiffness): each 2 x 2 bending block inverts to
+// (L / 12 EI) [4+Phi Phi-2; Phi-2 4+Phi], the bending flexibility (L / 6 EI) [2 -1; -1 2] plus
+// the shear's (M1 + M2) / (L G A_s) at both ends. The plastic deformation of a return is this of
+// the force it took off; a general factorisation of K each flowing step cost more than the
+// element's kinematics.
 inline Vec6 local_flexibility(const ElasticBeam& p, double L, const Vec6& dq) {
-  const double fy = L / (6 * p.EIy), fz = L / (6 * p.EIz);
+  const double py = shear_parameter(p.EIy, p.GAz, L), pz = shear_parameter(p.EIz, p.GAy, L);
+  const double fy = L / (12 * p.EIy), fz = L / (12 * p.EIz);
   Vec6 d;
-  d << dq(0) * L / p.EA, dq(1) * L / p.GJ, fy * (2 * dq(2) - dq(3)), fy * (2 * dq(3) - dq(2)),
-      fz * (2 * dq(4) - dq(5)), fz * (2 * dq(5) - dq(4));
+  d << dq(0) * L / p.EA, dq(1) * L / p.GJ, fy * ((4 + py) * dq(2) + (py - 2) * dq(3)),
+      fy * ((4 + py) * dq(3) + (py - 2) * dq(2)), fz * ((4 + pz) * dq(4) + (pz - 2) * dq(5)),
+      fz * ((4 + pz) * dq(5) + (pz - 2) * dq(4));
   return d;
 }
 
 // The same as a matrix, C = K^-1 (the return mapping's metric).
 inline Mat6 local_compliance(const ElasticBeam& p, double L) {
   Mat6 C = Mat6::Zero();
-  const double fy = L / (6 * p.EIy), fz = L / (6 * p.EIz);
+  const double py = shear_parameter(p.EIy, p.GAz, L), pz = shear_parameter(p.EIz, p.GAy, L);
+  const double fy = L / (12 * p.EIy), fz = L / (12 * p.EIz);
   C(0, 0) = L / p.EA;
   C(1, 1) = L / p.GJ;
-  C(2, 2) = C(3, 3) = 2 * fy;
-  C(2, 3) = C(3, 2) = -fy;
-  C(4, 4) = C(5, 5) = 2 * fz;
-  C(4, 5) = C(5, 4) = -fz;
+  C(2, 2) = C(3, 3) = (4 + py) * fy;
+  C(2, 3) = C(3, 2) = (py - 2) * fy;
+  C(4, 4) = C(5, 5) = (4 + pz) * fz;
+  C(4, 5) = C(5, 4) = (pz - 2) * fz;
   return C;
 }
 
 // q = K el written out: the 6x6 product is mostly zeros and this is the hot loop.
 inline Vec6 elastic_forces(const ElasticBeam& p, double L, const Vec6& el) {
-  const double ky = p.EIy / L, kz = p.EIz / L;
+  const double py = shear_parameter(p.EIy, p.GAz, L), pz = shear_parameter(p.EIz, p.GAy, L);
+  const double ky = p.EIy / (L * (1 + py)), kz = p.EIz / (L * (1 + pz));
   Vec6 q;
-  q << p.EA / L * el(0), p.GJ / L * el(1), ky * (4 * el(2) + 2 * el(3)),
-      ky * (2 * el(2) + 4 * el(3)), kz * (4 * el(4) + 2 * el(5)), kz * (2 * el(4) + 4 * el(5));
+  q << p.EA / L * el(0), p.GJ / L * el(1), ky * ((4 + py) * el(2) + (2 - py) * el(3)),
+      ky * ((2 - py) * el(2) + (4 + py) * el(3)), kz * ((4 + pz) * el(4) + (2 - pz) * el(5)),
+      kz * ((2 - pz) * el(4) + (4 + pz) * el(5));
   return q;
 }
 

@@ -199,6 +199,8 @@ BeamSection thin_walled_section(const section::SectionSpec& spec) {
     s.J = 2 * pi * R * R * R * t;
     s.Zy = s.Zz = 4 * R * R * t;
     s.Zt = 2 * pi * R * R * t;
+    // A thin tube's shear area is half its area (the projection below, integrated round it).
+    s.shear_area_y = s.shear_area_z = 0.5 * s.area;
     s.outline = circle_outline(R + t / 2);
     return s;
   }
@@ -217,6 +219,12 @@ BeamSection thin_walled_section(const section::SectionSpec& spec) {
     const double za = w.za - zc, zb = w.zb - zc, ya = w.ya - yc, yb = w.yb - yc;
     s.Iy += a * (za * za + za * zb + zb * zb) / 3;
     s.Iz += a * (ya * ya + ya * yb + yb * yb) / 3;
+    // A wall carries the shear along its own direction: its area times the square of the
+    // direction's component (a box's webs for the shear across its flanges; docs/derivations.md
+    // §8, "Shear flexibility").
+    const double dy = w.yb - w.ya, dz = w.zb - w.za, l2 = dy * dy + dz * dz;
+    s.shear_area_y += a * dy * dy / l2;
+    s.shear_area_z += a * dz * dz / l2;
   }
   s.area = A;
   // The walls' ends with half their thickness around them (a box per end).

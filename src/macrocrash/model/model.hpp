@@ -36,6 +36,10 @@ struct BeamSection {
   double area = 0, Iy = 0, Iz = 0, J = 0;  // mm^2, mm^4 (Iy = integral of z^2 dA)
   double Zy = 0, Zz = 0;                   // plastic section moduli, mm^3 (My_p = yield * Zy)
   double Zt = 0;                           // torsional plastic modulus, mm^3 (T_p = tau_y * Zt)
+  // Shear areas, mm^2, for a shear force along local y and along z (thin walls: the walls'
+  // area projected on that direction; solids get theirs from the material's nu at assembly).
+  // 0: rigid in shear.
+  double shear_area_y = 0, shear_area_z = 0;
   std::optional<section::SectionSpec> thin_walled;  // for macro elements (SuperBeam)
   // Points (local y, z) from the centroid that bound the section: where it meets a wall.
   std::vector<std::array<double, 2>> outline;

@@ -337,6 +337,14 @@ void Simulation::assemble(const model::Model& m) {
     el.GJ = mat.E / (2 * (1 + mat.nu)) * s.J;
     el.EIy = mat.E * s.Iy;
     el.EIz = mat.E * s.Iz;
+    // Shear flexibility (docs/derivations.md §8): solids with Cowper's shear coefficients
+    // (J. Appl. Mech. 33 (1966) 335-340), thin walls with their projected wall areas.
+    const double G = mat.E / (2 * (1 + mat.nu)), nu = mat.nu;
+    double Asy = s.shear_area_y, Asz = s.shear_area_z;
+    if (s.shape == "solid_rectangle") Asy = Asz = 10 * (1 + nu) / (12 + 11 * nu) * s.area;
+    if (s.shape == "solid_circle") Asy = Asz = 6 * (1 + nu) / (7 + 6 * nu) * s.area;
+    el.GAy = G * Asy;
+    el.GAz = G * Asz;
     el.mass = mat.density * s.area * L;
     el.rotary_inertia = 0.5 * mat.density * L * (s.Iy + s.Iz);
     el.wave_speed = std::sqrt(mat.E / mat.density);
