@@ -324,7 +324,9 @@ FoldingMomentTable folding_moment_table(const std::vector<WallSegment>& walls,
         continue;
       }
     }
-    std::vector<double> force(fibres.size());
+    // Each fibre's crushing force, kept with the crush it was evaluated at: only the fibres
+    // beyond the pivot crush further in a step, and the others need not be evaluated again.
+    std::vector<double> force(fibres.size()), force_at(fibres.size(), -1.0);
     // The pivot minimises the dissipation (eq. 9.2f): the first fibre where the tension below it
     // and its own capacity balance the crushing forces above it; the moment is eq. 9.2g.
     struct PivotMoment {
@@ -333,7 +335,10 @@ FoldingMomentTable folding_moment_table(const std::vector<WallSegment>& walls,
     auto pivot_and_moment = [&]() -> PivotMoment {
       double compression = 0;
       for (std::size_t i = 0; i < fibres.size(); ++i) {
-        force[i] = crushing(fibres[i].crush, fibres[i].thickness) * fibres[i].length;
+        if (force_at[i] != fibres[i].crush) {
+          force[i] = crushing(fibres[i].crush, fibres[i].thickness) * fibres[i].length;
+          force_at[i] = fibres[i].crush;
+        }
         compression += force[i];
       }
       double tension = 0;

@@ -44,8 +44,10 @@ std::vector<double> nice_ticks(double low, double high, int target) {
                        : normalised <= 5 ? 5
                                          : 10) *
                       magnitude;
-  const long first = long(std::floor(low / step + 1e-9));
-  const long last = long(std::ceil(high / step - 1e-9));
+  // A thousandth of a step over a tick is round-off of the data (a run's last row a step past
+  // its end time), not a reason for another tick: the curve then ends 0.1 % of a step outside.
+  const long first = long(std::floor(low / step + 1e-3));
+  const long last = long(std::ceil(high / step - 1e-3));
   std::vector<double> ticks;
   for (long i = first; i <= last; ++i) ticks.push_back(std::abs(i) == 0 ? 0.0 : double(i) * step);
   return ticks;

@@ -1045,6 +1045,9 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
         }
     }
   double dt = std::numeric_limits<double>::infinity();
+  // Named once at the end: formatting the name at every new minimum cost more than the
+  // eigenproblems of a small model.
+  std::pair<const ElementGroup*, std::size_t> limiting{nullptr, 0};
   std::size_t next = 0;
   for (const auto& g : groups_)
     for (std::size_t e = 0; e < g->size(); ++e) {
@@ -1110,10 +1113,13 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
         }
         if (element_dt < dt) {
           dt = element_dt;
-          step_limited_by_ = fmt::format("{} element {}", g->type_name(), g->ids[e]);
+          limiting = {g.get(), e};
         }
       }
     }
+  if (limiting.first)
+    step_limited_by_ = fmt::format("{} element {}", limiting.first->type_name(),
+                                   limiting.first->ids[limiting.second]);
   return dt;
 }
 
