@@ -329,10 +329,7 @@ FoldingMomentTable folding_moment_table(const std::vector<WallSegment>& walls,
     std::vector<double> force(fibres.size()), force_at(fibres.size(), -1.0);
     // The pivot minimises the dissipation (eq. 9.2f): the first fibre where the tension below it
     // and its own capacity balance the crushing forces above it; the moment is eq. 9.2g.
-    struct PivotMoment {
-      double pivot, moment;
-    };
-    auto pivot_and_moment = [&]() -> PivotMoment {
+    auto pivot_index = [&]() -> std::size_t {
       double compression = 0;
       for (std::size_t i = 0; i < fibres.size(); ++i) {
         if (force_at[i] != fibres[i].crush) {
@@ -348,14 +345,17 @@ FoldingMomentTable folding_moment_table(const std::vector<WallSegment>& walls,
         if (tension + sy * fibres[at].thickness * fibres[at].length >= compression) break;
         tension += sy * fibres[at].thickness * fibres[at].length;
       }
-      at = std::min(at, fibres.size() - 1);
+      return std::min(at, fibres.size() - 1);
+    };
+    // Eq. 9.2g about the pivot fibre, with the forces pivot_index() left.
+    auto moment_about = [&](std::size_t at) {
       const double pivot = fibres[at].d;
       double M = 0;
       for (std::size_t i = 0; i < fibres.size(); ++i)
         M += i < at   ? sy * fibres[i].thickness * fibres[i].length * (pivot - fibres[i].d)
              : i > at ? force[i] * (fibres[i].d - pivot)
                       : 0.0;
-      return {pivot, M};
+      return M;
     };
     // Explicit integration of the fibres' crush (eq. 9.2a) in steps of at most kStep, or 2 %
     // of the rotation beyond 0.1 rad: the pivot moves as the folds age, slowly once they are
@@ -370,11 +370,11 @@ FoldingMomentTable folding_moment_table(const std::vector<WallSegment>& walls,
       const int substeps = int(std::ceil((next - theta) / step));
       for (int s = 0; s < substeps; ++s) {
         const double dtheta = (next - theta) / (substeps - s);
-        const double pivot = pivot_and_moment().pivot;
+        const double pivot = fibres[pivot_index()].d;
         for (Fibre& f : fibres) f.crush += std::max(0.0, f.d - pivot) * dtheta;
         theta += dtheta;
       }
-      out[std::size_t(j)] = pivot_and_moment().moment;
+      out[std::size_t(j)] = moment_about(pivot_index());
     }
   }
   return table;
