@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds the release and the ASan+UBSan configurations and runs the
-# whole test suite in both (the five long elastic-beam verifications and the roll-up example,
-# half a minute each under the sanitizers, in the release pass only: the same code paths run
-# under the sanitizers in shorter tests; the whole car, a minute there, runs in both). This is the
+# whole test suite in both (the whole-vehicle example, two minutes under the sanitizers, and the
+# five long elastic-beam verifications and the roll-up example, half a minute each there, in the
+# release pass only: the same code paths run under the sanitizers in shorter tests). This is the
 # README's test command and what CI runs. Both presets build in unity batches of 8 sources
 # (CMakePresets.json): the headers and templates every file includes are compiled once per batch,
 # which halves the build, most of the command's time.
