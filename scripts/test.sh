@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds the release and the ASan+UBSan configurations and runs the
-# whole test suite in both (the whole-vehicle example, two minutes under the sanitizers, and the
+# whole test suite in both (the whole-vehicle example, a minute or more under the sanitizers, and the
 # five long elastic-beam verifications and the roll-up example, half a minute each there, in the
 # release pass only: the same code paths run under the sanitizers in shorter tests). This is the
 # README's test command and what CI runs. Both presets build in unity batches of 8 sources

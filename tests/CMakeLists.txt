@@ -72,9 +72,10 @@ add_test(NAME example_front_module
 add_test(NAME example_frontal_crash
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_frontal_crash.sh $<TARGET_FILE:macrocrash>
           ${PROJECT_SOURCE_DIR}/examples)
-# The whole car runs 12 s in release and over two minutes under the sanitizers, which would take
-# the test command past its 15 minutes: the asan preset leaves it to the release pass (the front
-# module, the same elements, joints and contacts, runs in both).
+# The whole car runs 6 s in release and a minute or more under the sanitizers; with it the test
+# command took 13 of its 15 minutes on a slow afternoon of the 2-core machine, so the asan preset
+# leaves it to the release pass (the front module, the same elements, joints and contacts, runs
+# in both).
 set_tests_properties(example_frontal_crash PROPERTIES LABELS whole_vehicle)
 add_test(NAME cli_include
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/include.sh $<TARGET_FILE:macrocrash>)
