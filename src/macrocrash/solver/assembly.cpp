@@ -334,12 +334,12 @@ void Simulation::assemble(const model::Model& m) {
     // Elastic data and lumped masses, common to beams and SuperBeams, with mass scaling.
     elements::ElasticBeam el;
     el.EA = mat.E * s.area;
-    el.GJ = mat.E / (2 * (1 + mat.nu)) * s.J;
+    const double G = mat.E / (2 * (1 + mat.nu)), nu = mat.nu;
+    el.GJ = G * s.J;
     el.EIy = mat.E * s.Iy;
     el.EIz = mat.E * s.Iz;
     // Shear flexibility (docs/derivations.md §8): solids with Cowper's shear coefficients
     // (J. Appl. Mech. 33 (1966) 335-340), thin walls with their projected wall areas.
-    const double G = mat.E / (2 * (1 + mat.nu)), nu = mat.nu;
     double Asy = s.shear_area_y, Asz = s.shear_area_z;
     if (s.shape == "solid_rectangle") Asy = Asz = 10 * (1 + nu) / (12 + 11 * nu) * s.area;
     if (s.shape == "solid_circle") Asy = Asz = 6 * (1 + nu) / (7 + 6 * nu) * s.area;
