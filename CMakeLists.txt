@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(NLopt REQUIRED)  # libnlopt-dev: the least-squares fit of `validate --calibrate`
+find_package(Spectra 1.0 REQUIRED)  # libspectra-dev: the global estimate of the stable step
 
 configure_file(src/macrocrash/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/macrocrash/core/version.hpp)
 

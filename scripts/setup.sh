@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev
           nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libnlopt-dev
+          libnlopt-dev libspectra-dev
           python3   # python3: the command-line tests check JSON and CSV outputs with it
           libjs-three)  # three.js, inlined into `macrocrash report` for its 3-D view
 if [[ "${MACROCRASH_WITH_VTK:-0}" == 1 ]]; then packages+=(python3-vtk9); fi

@@ -36,7 +36,7 @@ add_library(macrocrash_lib
 )
 target_include_directories(macrocrash_lib PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
-target_link_libraries(macrocrash_lib PUBLIC Threads::Threads Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt NLopt::nlopt)
+target_link_libraries(macrocrash_lib PUBLIC Threads::Threads Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt NLopt::nlopt Spectra::Spectra)
 
 add_executable(macrocrash app/main.cpp app/section_command.cpp app/validate_command.cpp app/run_command.cpp
   app/plot_command.cpp app/report_command.cpp)

@@ -203,6 +203,34 @@ TEST(RotationalMassScaling, AShearFlexibleShortElementReachesTheAxialStep) {
   EXPECT_GT(2 / std::sqrt(2 * 12 * 210 * 933333.3 / ((1 + phi) * 1e6 * 0.2512)), 100 / c);
 }
 
+TEST(StableStep, TheStructuresHighestModeLengthensTheElementBound) {
+  // Two 1 kg masses on two 100 kN/mm springs in a row from a fixed node, along x only. The
+  // assembled K / m = (k / m) [2 -1; -1 1] has the highest eigenvalue (3 + sqrt 5) / 2 k / m =
+  // 261.8 / ms^2, so 2 / w = 0.12361 ms. The element bound shares the middle mass equally
+  // between the springs (equal stiffness): the outer spring on (m / 2, m) gives 3 k / m, a step
+  // 7 % shorter. The global estimate (Lanczos, 1e-4 relative) must find the assembled one, and
+  // name the spring that holds most of the mode's energy: the outer one (the masses move
+  // against each other, 1 : -1.618).
+  const model::Model m = testing::model_from(
+      "nodes: {1: [0, 0, 0], 2: [100, 0, 0], 3: [200, 0, 0]}\n"
+      "fixed: [{nodes: [1], dofs: all}, {nodes: [2, 3], dofs: [y, z]}]\n"
+      "elements:\n"
+      "  - {id: 1, type: spring, nodes: [1, 2], direction: [1, 0, 0], stiffness: 100 kN/mm}\n"
+      "  - {id: 2, type: spring, nodes: [2, 3], direction: [1, 0, 0], stiffness: 100 kN/mm}\n"
+      "  - {id: 3, type: mass, node: 2, mass: 1 kg}\n"
+      "  - {id: 4, type: mass, node: 3, mass: 1 kg}\n"
+      "control: {end_time: 1 ms}\n",
+      "two_springs");
+  const Simulation sim(m);
+  const double assembled = 2 / std::sqrt((3 + std::sqrt(5.0)) / 2 * 100);
+  const double element_bound = 2 / std::sqrt(3 * 100.0);
+  EXPECT_NEAR(sim.dt() / (0.9 * assembled), 1.0, 1e-4);
+  EXPECT_GT(sim.dt(), 1.05 * 0.9 * element_bound);
+  EXPECT_NE(sim.step_limited_by().find("highest mode, most of it in spring element 2"),
+            std::string::npos)
+      << sim.step_limited_by();
+}
+
 TEST(CompactedSuperBeam, TheStepFollowsItsChordAsItIsCrushedShort) {
   // A 200 mm SuperBeam of the bumper section (60 x 100 x 2.0 mm) crushed at 10 m/s to 30 mm, its
   // ends free across. With its rotations held by their (scaled) inertia, its lateral mode is two

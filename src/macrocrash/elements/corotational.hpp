@@ -243,16 +243,18 @@ class CorotationalGroup : public solver::ElementGroup {
     return dt;
   }
   // From the chords the last update measured (chord_ratio), element by element: each one's
-  // transverse stiffness grows as it shortens, whichever is the shortest.
-  // An element whose step was `slack` times the smallest can shorten by that factor more
-  // (its step is proportional to its chord in the transverse mode) before it could set it.
-  bool shortened(double factor) const override {
-    for (std::size_t i = 0; i < chord_ratio.size(); ++i)
-      if (chord_ratio[i] * step_slack[i] < factor * ratio_at_step[i]) return true;
-    return false;
+  // transverse stiffness grows as the inverse square of its chord, whichever is the shortest.
+  void step_growth(solver::ElementGroup::StepGrowth& growth) const override {
+    for (std::size_t i = 0; i < chord_ratio.size(); ++i) {
+      if (!(step_weight[i] > 0)) continue;
+      const double q = ratio_at_step[i] / chord_ratio[i];
+      const double s = std::max(q * q, 1.0);
+      growth.rise = std::max(growth.rise, step_weight[i] * (s - 1));
+      growth.largest = std::max(growth.largest, step_weight[i] * s);
+    }
   }
   void mark_lengths() override { ratio_at_step = chord_ratio; }
-  void set_step_slack(std::size_t i, double slack) override { step_slack[i] = slack; }
+  void set_step_weight(std::size_t i, double weight) override { step_weight[i] = weight; }
   void stiffness(const solver::NodeStore& nodes, std::size_t i, solver::Mat12& K,
                  solver::Mat12& C) const override {
     K = beam_node_stiffness(nodes, interfaces[2 * i], interfaces[2 * i + 1], props[i], length0[i]);
@@ -274,14 +276,14 @@ class CorotationalGroup : public solver::ElementGroup {
     local_rotations.emplace_back();
     chord_ratio.push_back(1.0);
     ratio_at_step.push_back(1.0);
-    step_slack.push_back(1.0);
+    step_weight.push_back(0.0);
   }
 
   std::vector<double> length0;
   std::vector<LocalRotations> local_rotations;
   std::vector<double> chord_ratio;    // current chord / length0, at the last update
   std::vector<double> ratio_at_step;  // chord_ratio when the step was last chosen
-  std::vector<double> step_slack;     // set_step_slack
+  std::vector<double> step_weight;    // set_step_weight
   std::vector<Properties> props;
   std::vector<State> state;
 };

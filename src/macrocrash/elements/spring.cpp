@@ -90,6 +90,19 @@ void SpringGroup::stiffness(const solver::NodeStore& nodes, std::size_t i, solve
     }
 }
 
+bool SpringGroup::stiffness_factor(const solver::NodeStore& nodes, std::size_t i,
+                                   solver::Mat6x12& F) const {
+  const SpringProperties& p = props[i];
+  if (p.damping != 0) return false;
+  const Vec3 dir = axis(nodes, i);
+  const double root_k = std::sqrt(std::max(p.stiffness, p.curve.max_abs_slope()));
+  const int o = p.rotational ? 3 : 0;
+  F.setZero();
+  F.block<1, 3>(0, o) = root_k * dir.transpose();
+  F.block<1, 3>(0, 6 + o) = -root_k * dir.transpose();
+  return true;
+}
+
 void SpringGroup::update(const solver::NodeStore& nodes, double dt, std::size_t begin,
                          std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) {

@@ -41,6 +41,9 @@ class SpringGroup final : public solver::ElementGroup {
   double internal_energy(std::size_t i) const override { return state[i].energy; }
   void stiffness(const solver::NodeStore& nodes, std::size_t i, solver::Mat12& K,
                  solver::Mat12& C) const override;
+  // Undamped: K = k d d^T on the two nodes is F^T F with one row sqrt(k) [d, -d].
+  bool stiffness_factor(const solver::NodeStore& nodes, std::size_t i,
+                        solver::Mat6x12& F) const override;
   const std::vector<std::string>& output_names() const override;
   void outputs(std::size_t i, double* values) const override;
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <Spectra/SymEigsSolver.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
@@ -818,7 +819,7 @@ void Simulation::assemble(const model::Model& m) {
   for (const auto& g : groups_) wave_steps_.push_back(g->wave_step());
   std::vector<ElementStep> element_steps;
   const double dt = choose_step(1, &element_steps);
-  mark_step_slack(element_steps);
+  mark_step_weights(element_steps);
   if (!std::isfinite(dt)) {
     dt_ = m.control.end_time / 1000;
     notes_.push_back(
@@ -832,7 +833,7 @@ void Simulation::assemble(const model::Model& m) {
   if (note_skin_neighbours()) {
     element_steps.clear();
     dt_ = std::min(dt_, choose_step(1, &element_steps));
-    mark_step_slack(element_steps);
+    mark_step_weights(element_steps);
   }
   for (const auto& g : groups_) g->start(nodes_, dt_);
   penalty_.assign(n, 0);
@@ -877,7 +878,11 @@ void Simulation::assemble(const model::Model& m) {
 double Simulation::choose_step(double margin, std::vector<ElementStep>* per_element) {
   // The stable step of what each node carries (times the margin), and no longer than the
   // elements' own wave transit, times the safety factor.
-  double dt = margin * stable_step(per_element);
+  // The structure's own estimate is sought only where it can lengthen the step: below the
+  // wave transit.
+  double wave = std::numeric_limits<double>::infinity();
+  for (const double w : wave_steps_) wave = std::min(wave, w);
+  double dt = margin * stable_step(per_element, wave / margin);
   for (std::size_t k = 0; k < groups_.size(); ++k)
     if (wave_steps_[k] < dt) {
       dt = wave_steps_[k];
@@ -917,7 +922,10 @@ void Simulation::follow_shortening() {
   constexpr double kShortening = 0.95;
   bool any = skin_neighbour_nearer_;
   skin_neighbour_nearer_ = false;
-  for (const auto& g : groups_) any = any || g->shortened(kShortening);
+  ElementGroup::StepGrowth growth;
+  for (const auto& g : groups_) g->step_growth(growth);
+  const double bound = std::min(1 + growth.rise, std::max(growth.largest, 1.0));
+  any = any || bound * kShortening * kShortening > 1;
   if (!any) return;
   ++step_recomputations_;
   for (const auto& g : groups_) g->mark_lengths();
@@ -926,18 +934,17 @@ void Simulation::follow_shortening() {
   if (control_.mass_scaling_dt) scale_masses_to(*control_.mass_scaling_dt / kShortening);
   std::vector<ElementStep> element_steps;
   const double dt = choose_step(kShortening, &element_steps);
-  mark_step_slack(element_steps);
+  mark_step_weights(element_steps);
   if (dt < dt_) dt_ = dt;
 }
 
-void Simulation::mark_step_slack(const std::vector<ElementStep>& per_element) {
-  double smallest = std::numeric_limits<double>::infinity();
-  for (const ElementStep& e : per_element) smallest = std::min(smallest, e.dt);
+void Simulation::mark_step_weights(const std::vector<ElementStep>& per_element) {
   for (const auto& g : groups_)
-    for (std::size_t e = 0; e < g->size(); ++e)
-      g->set_step_slack(e, std::numeric_limits<double>::infinity());
-  for (const ElementStep& e : per_element)
-    groups_[e.group]->set_step_slack(e.element, e.dt / smallest);
+    for (std::size_t e = 0; e < g->size(); ++e) g->set_step_weight(e, 0);
+  for (const ElementStep& e : per_element) {
+    const double ratio = stable_basis_ / e.dt;
+    groups_[e.group]->set_step_weight(e.element, ratio * ratio);
+  }
 }
 
 void Simulation::scale_masses_to(double target) {
@@ -990,7 +997,7 @@ std::uint8_t Simulation::constrained_dofs(std::size_t i) const {
   return constrained;
 }
 
-double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
+double Simulation::stable_step(std::vector<ElementStep>* per_element, double global_below) const {
   // Element eigenvalue inequality with shared node masses (docs/derivations.md §6): every
   // free degree of freedom's mass is split among the elements that load it, in proportion to
   // the frequency each gives it alone; then M = sum M_e and K = sum K_e, so the largest
@@ -1054,10 +1061,12 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
   std::vector<double> total(6 * n, 0.0);
   // Each element reduced once for both passes (the step is recomputed as elements shorten).
   std::vector<Reduced> reduced;
+  bool damped = false;
   for (const auto& g : groups_)
     for (std::size_t e = 0; e < g->size(); ++e) {
       reduced.push_back(reduce(*g, e));
       const Reduced& r = reduced.back();
+      damped = damped || (!r.factored && !r.C.isZero(0));
       for (std::size_t k = 0; k < r.owners.size(); ++k)
         for (int d = 0; d < 6; ++d) {
           const double mass = moving_mass(r.owners[k], d);
@@ -1145,6 +1154,104 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element) const {
   if (limiting.first)
     step_limited_by_ = fmt::format("{} element {}", limiting.first->type_name(),
                                    limiting.first->ids[limiting.second]);
+  // The bound above is that of the worst element on its share of each node's mass; the whole
+  // structure vibrates more slowly (docs/derivations.md §6, "The global estimate"): its highest
+  // eigenvalue of (K, M) by implicitly restarted Lanczos (Spectra), taken 1e-6 high, and never
+  // above the bound. Dampers keep the bound, which covers them.
+  if (limiting.first && !damped && dt < global_below) {
+    constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+    std::vector<std::size_t> index(6 * n, kNone);
+    std::vector<double> scale_of;
+    for (std::size_t i = 0; i < 6 * n; ++i) {
+      const double mass = moving_mass(i / 6, int(i % 6));
+      if (mass > 0 && total[i] > 0) {
+        index[i] = scale_of.size();
+        scale_of.push_back(1 / std::sqrt(mass));
+      }
+    }
+    // M^-1/2 K M^-1/2, element by element.
+    struct ScaledStiffness {
+      using Scalar = double;
+      const std::vector<Reduced>& elements;
+      const std::vector<std::size_t>& index;
+      const std::vector<double>& scale;
+      Eigen::Index rows() const { return Eigen::Index(scale.size()); }
+      Eigen::Index cols() const { return Eigen::Index(scale.size()); }
+      // The element's degrees of freedom in the operator's numbering, and x there scaled.
+      Vec12 gather(const Reduced& r, const double* x, std::array<std::size_t, 12>& at) const {
+        Vec12 xe = Vec12::Zero();
+        at.fill(std::numeric_limits<std::size_t>::max());
+        for (std::size_t k = 0; k < r.owners.size(); ++k)
+          for (std::size_t d = 0; d < 6; ++d) {
+            const std::size_t i = index[6 * r.owners[k] + d];
+            if (i == std::numeric_limits<std::size_t>::max()) continue;
+            at[6 * k + d] = i;
+            xe(Eigen::Index(6 * k + d)) = scale[i] * x[i];
+          }
+        return xe;
+      }
+      void perform_op(const double* x, double* y) const {
+        std::fill(y, y + scale.size(), 0.0);
+        std::array<std::size_t, 12> at;
+        for (const Reduced& r : elements) {
+          const Vec12 xe = gather(r, x, at);
+          const Vec12 ye = r.factored ? Vec12(r.F.transpose() * (r.F * xe)) : Vec12(r.K * xe);
+          for (std::size_t j = 0; j < 12; ++j)
+            if (at[j] != std::numeric_limits<std::size_t>::max())
+              y[at[j]] += scale[at[j]] * ye(Eigen::Index(j));
+        }
+      }
+    };
+    ScaledStiffness op{reduced, index, scale_of};
+    const Eigen::Index size = op.rows();
+    if (size >= 2) {  // Spectra needs one Lanczos vector more than the modes sought
+      // Started from the last highest mode (crushing moves it little) with a fixed pseudo-random
+      // part, so that no mode is left out by symmetry and the run stays repeatable.
+      Eigen::VectorXd start(size);
+      std::uint64_t state = 0x9e3779b97f4a7c15ULL;
+      for (std::size_t i = 0; i < 6 * n; ++i) {
+        if (index[i] == kNone) continue;
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        const double noise = double(state >> 11) * 0x1.0p-53 - 0.5;
+        const double last = i < last_mode_.size() ? last_mode_[i] : 0.0;
+        start(Eigen::Index(index[i])) = last + 0.05 * noise;
+      }
+      constexpr double kTolerance = 1e-4;  // relative residual of the Ritz pair
+      Spectra::SymEigsSolver<ScaledStiffness> eigs(op, 1, std::min<Eigen::Index>(size, 8));
+      eigs.init(start.data());
+      eigs.compute(Spectra::SortRule::LargestAlge, 1000, kTolerance);
+      if (eigs.info() == Spectra::CompInfo::Successful) {
+        // A symmetric matrix has an eigenvalue within the residual of a Ritz value.
+        const double global_dt = 2 / std::sqrt(eigs.eigenvalues()(0) * (1 + kTolerance));
+        const Eigen::VectorXd top = eigs.eigenvectors().col(0);
+        last_mode_.assign(6 * n, 0.0);
+        for (std::size_t i = 0; i < 6 * n; ++i)
+          if (index[i] != kNone) last_mode_[i] = top(Eigen::Index(index[i]));
+        if (global_dt > dt) {
+          dt = global_dt;
+          // Named by the element that holds most of the mode's strain energy.
+          const Eigen::VectorXd& mode = top;
+          std::array<std::size_t, 12> at;
+          double most = -1;
+          std::size_t next_element = 0;
+          for (const auto& g : groups_)
+            for (std::size_t e = 0; e < g->size(); ++e) {
+              const Reduced& r = reduced[next_element++];
+              const Vec12 xe = op.gather(r, mode.data(), at);
+              const double energy = r.factored ? (r.F * xe).squaredNorm() : xe.dot(r.K * xe);
+              if (energy > most) {
+                most = energy;
+                limiting = {g.get(), e};
+              }
+            }
+          step_limited_by_ =
+              fmt::format("the structure's highest mode, most of it in {} element {}",
+                          limiting.first->type_name(), limiting.first->ids[limiting.second]);
+        }
+      }
+    }
+  }
+  stable_basis_ = dt;
   return dt;
 }
 

@@ -52,14 +52,20 @@ class ElementGroup {
   // a node raises the stable step of what the node carries, but not how finely the element's
   // folds and hinges are followed; infinity for massless elements.
   virtual double wave_step() const { return std::numeric_limits<double>::infinity(); }
-  // Whether some element's chord has shortened below `factor` times what it was when the step
-  // was last chosen (mark_lengths): the step must follow elements crushed short.
-  virtual bool shortened(double /*factor*/) const { return false; }
+  // How far crushing may have raised the highest eigenvalue of what the nodes carry since the
+  // step was last chosen (mark_lengths). Element i's stiffness grows at most as
+  // s_i = (chord when the step was chosen / chord now)^2; with w_i its own eigenvalue over the
+  // one the step was chosen on (set_step_weight), the structure's is then at most that one
+  // times 1 + max w_i (s_i - 1), and times max w_i s_i by the element bound
+  // (docs/derivations.md §6, "The step follows crushed elements").
+  struct StepGrowth {
+    double rise = 0, largest = 0;
+  };
+  virtual void step_growth(StepGrowth& /*growth*/) const {}
   virtual void mark_lengths() {}
-  // The element's own stable step over the smallest one when the step was last chosen (>= 1;
-  // infinity for an element that cannot vibrate): it may shorten by that much more before it
-  // can set the step (docs/derivations.md §6, "The step follows crushed elements").
-  virtual void set_step_slack(std::size_t /*element*/, double /*slack*/) {}
+  // The element's own highest eigenvalue (2 / its stable step)^2 over the one the step was
+  // chosen on, from the mass shares of that choice; 0 for an element that cannot vibrate.
+  virtual void set_step_weight(std::size_t /*element*/, double /*weight*/) {}
   // Called once the step dt is known, before the first update: an element whose force at t = 0
   // is not zero (a damper on moving nodes) starts its work integral half a step back, as the
   // Iterator does with the nodes' work (docs/derivations.md §6).

@@ -189,14 +189,16 @@ class Simulation {
     };
     std::vector<Share> shares;
   };
-  // Before the safety factor; names what sets it; each element's step when asked.
-  double stable_step(std::vector<ElementStep>* per_element = nullptr) const;
+  // Before the safety factor; names what sets it; each element's step when asked. The element
+  // bound, or where that is below global_below, the structure's highest mode if it gives more.
+  double stable_step(std::vector<ElementStep>* per_element = nullptr,
+                     double global_below = 0) const;
   // control.mass_scaling_dt during the run: mass added where crushing has shortened the step.
   void scale_masses_to(double target);
   // The step from stable_step() times margin, the wave transit, contacts, dt_scale and max_dt.
   double choose_step(double margin = 1, std::vector<ElementStep>* per_element = nullptr);
-  // Tells each element how far its own step was above the smallest when the step was chosen.
-  void mark_step_slack(const std::vector<ElementStep>& per_element);
+  // Tells each element its own highest eigenvalue over the one the step was chosen on.
+  void mark_step_weights(const std::vector<ElementStep>& per_element);
   // Shortens the step when elements have been crushed short enough to need it.
   void follow_shortening();
   std::uint8_t constrained_dofs(std::size_t i) const;  // fixed or prescribed, bit per dof
@@ -277,8 +279,10 @@ class Simulation {
 
   const elements::JointCoreGroup* joint_core_group_ = nullptr;  // in groups_, or none
   model::Control control_;
-  std::vector<double> wave_steps_;       // per group, from the initial lengths
-  mutable std::string step_limited_by_;  // the element whose (K, M) set the stable step
+  std::vector<double> wave_steps_;         // per group, from the initial lengths
+  mutable std::string step_limited_by_;    // the element whose (K, M) set the stable step
+  mutable double stable_basis_ = 0;        // the last stable_step(): global estimate or bound
+  mutable std::vector<double> last_mode_;  // its highest mode, per node dof (unit norm)
   long rebound_master_ = -1;
   Vec3 rebound_direction_ = Vec3::Zero();
   double time_ = 0, dt_ = 0, dt_prev_ = 0;
