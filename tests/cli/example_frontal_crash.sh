@@ -6,8 +6,9 @@
 # frontal: the pulse within what mid-size sedans show in the 56 km/h full-width test (dynamic
 # crush 550-750 mm, 60-90 ms to zero velocity, CFC 60 peak 30-50 g; a sanity range, not a
 # validation), left and right alike within 1 %. Offset: the struck (right) side's rail takes
-# at least five times what the other one does ("mainly", issue 12 §5: 10.5 times today; the
-# ratio moved from 14.5 to 10.5 with the step changes of session 10). Angled: the left side,
+# at least five times what the other one does ("mainly", issue 12 §5: 7.9 times today; the
+# ratio moved from 14.5 to 10.5 with the step changes of session 10, and to 7.9 with the global
+# step estimate of session 11, the barrier's ploughing being sensitive to the step). Angled: the left side,
 # which strikes first, takes more, a hinge of the left rail turns more than 10 degrees, and the
 # cell turns by more than 3 degrees on the way.
 # The full-frontal run with --threads 2 gives the same history to the last bit.
