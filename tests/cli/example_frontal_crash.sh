@@ -8,10 +8,11 @@
 # validation), left and right alike within 1 %. Offset: the struck (right) side's rail takes
 # at least five times what the other one does ("mainly", issue 12 §5: 7.9 times today; the
 # ratio moved from 14.5 to 10.5 with the step changes of session 10, and to 7.9 with the global
-# step estimate of session 11, the barrier's ploughing being sensitive to the step). Angled: the left side,
-# which strikes first, takes more, a hinge of the left rail turns more than 10 degrees, and the
-# cell turns by more than 3 degrees on the way.
-# The full-frontal run with --threads 2 gives the same history to the last bit.
+# step estimate of session 11: how the struck side's load splits between its members moves with
+# the step, the c.g. figures do not). Angled: the left side, which strikes first, takes more, a
+# hinge of the left rail turns more than 10 degrees, and the cell turns by more than 3 degrees on
+# the way. The full-frontal run with --threads 2 gives the same history to the last bit, and with
+# a step a third shorter the same crash pulse and part energies (below).
 # usage: example_frontal_crash.sh MACROCRASH_BINARY EXAMPLES_DIR
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -93,4 +94,33 @@ PY
 while read -r name verdict; do
   if [ "$verdict" = ok ]; then ok "$name"; else fail "$name" "$verdict"; fi
 done <<<"$check"
+
+# The same full frontal with a step a third shorter (dt_scale 0.6 instead of 0.9): a result the
+# step size moved would be the time integration's, not the structure's. Measured: dynamic crush
+# 596.6 / 597.1 mm, CFC 60 peak 45.05 / 44.89 g, OLC 28.83 / 28.77 g, each part's energy within
+# 1.4 %. Held to: crush and OLC within 1 %, CFC 60 peak within 2 %, every part that takes more
+# than 1 kJ within 3 %, of the whole structure's part energy within 0.5 %.
+sed -e "s|^include: vehicle.yaml|include: $2/frontal-crash/vehicle.yaml|" \
+  -e "s/^control: {/control: {dt_scale: 0.6, /" "$2/frontal-crash/full-frontal.yaml" > "$WORK/short-step.yaml"
+if "$1" run "$WORK/short-step.yaml" -o "$WORK/short-step" --quiet; then ok run_short_step; else fail run_short_step "exit $?"; fi
+verdict=$(python3 - "$WORK" <<'PY'
+import json, sys
+work = sys.argv[1]
+a = json.load(open(f"{work}/full-frontal/summary.json"))
+b = json.load(open(f"{work}/short-step/summary.json"))
+p = []
+if not b["steps"] > 1.4 * a["steps"]: p.append(f"steps {a['steps']} and {b['steps']}: the step was not shortened")
+for key, tol in [("dynamic_crush_mm", 0.01), ("olc_g", 0.01), ("peak_deceleration_cfc60_g", 0.02)]:
+    x, y = a["crash"][key], b["crash"][key]
+    if abs(y / x - 1) > tol: p.append(f"{key} {x:.2f} and {y:.2f}")
+pa = {k: v["energy_J"] for k, v in a["parts"].items()}
+pb = {k: v["energy_J"] for k, v in b["parts"].items()}
+total = sum(pa.values())
+for k, x in pa.items():
+    if x > 1000 and abs(pb[k] - x) > max(0.03 * x, 0.005 * total):
+        p.append(f"part {k} {x:.0f} J and {pb[k]:.0f} J")
+print("ok" if not p else "; ".join(p))
+PY
+)
+if [ "$verdict" = ok ]; then ok step_independent; else fail step_independent "$verdict"; fi
 finish
