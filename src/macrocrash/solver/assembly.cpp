@@ -1156,7 +1156,7 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element, double glo
                                    limiting.first->ids[limiting.second]);
   // The bound above is that of the worst element on its share of each node's mass; the whole
   // structure vibrates more slowly (docs/derivations.md §6, "The global estimate"): its highest
-  // eigenvalue of (K, M) by implicitly restarted Lanczos (Spectra), taken 1e-6 high, and never
+  // eigenvalue of (K, M) by implicitly restarted Lanczos (Spectra), raised by its tolerance, never
   // above the bound. Dampers keep the bound, which covers them.
   if (limiting.first && !damped && dt < global_below) {
     constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
