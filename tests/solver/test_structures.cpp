@@ -208,7 +208,7 @@ TEST(StableStep, TheStructuresHighestModeLengthensTheElementBound) {
   // assembled K / m = (k / m) [2 -1; -1 1] has the highest eigenvalue (3 + sqrt 5) / 2 k / m =
   // 261.8 / ms^2, so 2 / w = 0.12361 ms. The element bound shares the middle mass equally
   // between the springs (equal stiffness): the outer spring on (m / 2, m) gives 3 k / m, a step
-  // 7 % shorter. The global estimate (Lanczos, 1e-4 relative) must find the assembled one, and
+  // 7 % shorter. The global estimate (Lanczos, 3 % relative) must find the assembled one, and
   // name the spring that holds most of the mode's energy: the outer one (the masses move
   // against each other, 1 : -1.618).
   const model::Model m = testing::model_from(
@@ -224,8 +224,10 @@ TEST(StableStep, TheStructuresHighestModeLengthensTheElementBound) {
   const Simulation sim(m);
   const double assembled = 2 / std::sqrt((3 + std::sqrt(5.0)) / 2 * 100);
   const double element_bound = 2 / std::sqrt(3 * 100.0);
-  EXPECT_NEAR(sim.dt() / (0.9 * assembled), 1.0, 1e-4);
-  EXPECT_GT(sim.dt(), 1.05 * 0.9 * element_bound);
+  // Two degrees of freedom: the Lanczos space is the whole space and the Ritz value exact; the
+  // step is taken on it raised by the estimate's 3 % tolerance.
+  EXPECT_NEAR(sim.dt() / (0.9 * assembled / std::sqrt(1.03)), 1.0, 1e-6);
+  EXPECT_GT(sim.dt(), 1.04 * 0.9 * element_bound);
   EXPECT_NE(sim.step_limited_by().find("highest mode, most of it in spring element 2"),
             std::string::npos)
       << sim.step_limited_by();

@@ -1216,10 +1216,14 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element, double glo
         const double last = i < last_mode_.size() ? last_mode_[i] : 0.0;
         start(Eigen::Index(index[i])) = last + 0.05 * noise;
       }
-      constexpr double kTolerance = 1e-4;  // relative residual of the Ritz pair
+      // Relative residual of the Ritz pair. A symmetric matrix has an eigenvalue that close to
+      // the Ritz value, and the step is taken on the Ritz value raised by as much: 3 % is one or
+      // two restarts where the top of the spectrum is a dense cluster (a uniform grid's Ritz
+      // value is then 0.8-1.3 % low), and 1e-4 took 240 restarts there (derivations §6).
+      constexpr double kTolerance = 3e-2;
       Spectra::SymEigsSolver<ScaledStiffness> eigs(op, 1, std::min<Eigen::Index>(size, 8));
       eigs.init(start.data());
-      eigs.compute(Spectra::SortRule::LargestAlge, 1000, kTolerance);
+      eigs.compute(Spectra::SortRule::LargestAlge, 50, kTolerance);
       if (eigs.info() == Spectra::CompInfo::Successful) {
         // A symmetric matrix has an eigenvalue within the residual of a Ritz value.
         const double global_dt = 2 / std::sqrt(eigs.eigenvalues()(0) * (1 + kTolerance));
