@@ -33,6 +33,12 @@ double inelastic_force(const SpringProperties& p, double e, SpringState& s) {
   return std::clamp(F, std::min(backbone, 0.0), std::max(backbone, 0.0));
 }
 
+// The stiffest slope the spring can show, which bounds the stable step: its unloading stiffness
+// or its curve's.
+double steepest_stiffness(const SpringProperties& p) {
+  return std::max(p.stiffness, p.curve.max_abs_slope());
+}
+
 }  // namespace
 
 void SpringGroup::add(int id, const solver::Interface& a, const solver::Interface& b,
@@ -76,8 +82,7 @@ void SpringGroup::stiffness(const solver::NodeStore& nodes, std::size_t i, solve
                             solver::Mat12& C) const {
   const SpringProperties& p = props[i];
   const Vec3 dir = axis(nodes, i);
-  // The stiffest slope the spring can show: its unloading stiffness or its curve's.
-  const double k = std::max(p.stiffness, p.curve.max_abs_slope());
+  const double k = steepest_stiffness(p);
   const solver::Mat3 D = dir * dir.transpose();
   const int o = p.rotational ? 3 : 0;  // translations or rotations of each node
   K.setZero();
@@ -95,7 +100,7 @@ bool SpringGroup::stiffness_factor(const solver::NodeStore& nodes, std::size_t i
   const SpringProperties& p = props[i];
   if (p.damping != 0) return false;
   const Vec3 dir = axis(nodes, i);
-  const double root_k = std::sqrt(std::max(p.stiffness, p.curve.max_abs_slope()));
+  const double root_k = std::sqrt(steepest_stiffness(p));
   const int o = p.rotational ? 3 : 0;
   F.setZero();
   F.block<1, 3>(0, o) = root_k * dir.transpose();

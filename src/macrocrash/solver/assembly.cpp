@@ -1159,7 +1159,7 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element, double glo
   // eigenvalue of (K, M) by implicitly restarted Lanczos (Spectra), raised by its tolerance, never
   // above the bound. Dampers keep the bound, which covers them.
   if (limiting.first && !damped && dt < global_below) {
-    constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+    static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
     std::vector<std::size_t> index(6 * n, kNone);
     std::vector<double> scale_of;
     for (std::size_t i = 0; i < 6 * n; ++i) {
@@ -1180,11 +1180,11 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element, double glo
       // The element's degrees of freedom in the operator's numbering, and x there scaled.
       Vec12 gather(const Reduced& r, const double* x, std::array<std::size_t, 12>& at) const {
         Vec12 xe = Vec12::Zero();
-        at.fill(std::numeric_limits<std::size_t>::max());
+        at.fill(kNone);
         for (std::size_t k = 0; k < r.owners.size(); ++k)
           for (std::size_t d = 0; d < 6; ++d) {
             const std::size_t i = index[6 * r.owners[k] + d];
-            if (i == std::numeric_limits<std::size_t>::max()) continue;
+            if (i == kNone) continue;
             at[6 * k + d] = i;
             xe(Eigen::Index(6 * k + d)) = scale[i] * x[i];
           }
@@ -1197,8 +1197,7 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element, double glo
           const Vec12 xe = gather(r, x, at);
           const Vec12 ye = r.factored ? Vec12(r.F.transpose() * (r.F * xe)) : Vec12(r.K * xe);
           for (std::size_t j = 0; j < 12; ++j)
-            if (at[j] != std::numeric_limits<std::size_t>::max())
-              y[at[j]] += scale[at[j]] * ye(Eigen::Index(j));
+            if (at[j] != kNone) y[at[j]] += scale[at[j]] * ye(Eigen::Index(j));
         }
       }
     };
