@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "macrocrash/core/input_error.hpp"
@@ -250,6 +251,60 @@ TEST(Barrier, TubeEndOnMeetsItWithItsOutline) {
   EXPECT_NEAR(sim.barriers()[0].record().peak, 1.30725, 1e-6);
   EXPECT_GT(sim.barriers()[0].record().max_crush, 5);  // 5 m/s for 2 ms, less the rebound
   EXPECT_LT(worst, 0.01);
+}
+
+TEST(Barrier, TurnedMemberPressesWithItsTurnedShadowAtItsLeadingCorner) {
+  // A member end-on to the face (outline 40 mm across, 60 mm high, its middle 100 mm back from
+  // the node), its node turned by 20 degrees about the face's up axis after it was added. Its
+  // shadow is then 40 cos 20 + 100 sin 20 = 71.79 mm across (the section turned, plus the side
+  // of its half-length) by 60 mm: 4307.5 mm^2 at the 1 MPa plateau, 4.3075 kN. Its leading
+  // corners (y = +20 mm) stand 20 sin 20 = 6.84 mm out towards the face: the force acts there,
+  // a moment of -4.3075 kN * 20 cos 20 mm = -80.95 kN mm about up, turning the member back.
+  // Unturned it presses with its outline's 2.4 kN at its middle, without a moment.
+  model::Barrier spec;
+  spec.name = "block";
+  spec.normal = Vec3::UnitX();
+  spec.up = Vec3::UnitZ();
+  spec.block.width = spec.block.height = 1000;
+  spec.block.depth = 500;
+  spec.block.plateau_stress = 0.001;  // GPa
+  spec.block.modulus = 1;             // elastic to 0.5 mm of its compression
+  spec.block.densification_strain = 0.8;
+  spec.cell_size = 10;
+  const double theta = 20 * std::numbers::pi / 180;
+  for (const bool turned : {false, true}) {
+    solver::CrushableBarrier barrier(spec);
+    solver::NodeStore nodes;
+    nodes.resize(1);
+    nodes.mass[0] = 1;
+    nodes.inertia[0] = Vec3::Constant(100);
+    // 1 mm in front of the face: the turned corners reach 5.8 mm into the block; unturned, the
+    // node is pushed 2 mm in.
+    nodes.x[0] = nodes.x0[0] = Vec3(turned ? 1.0 : -2.0, 0, 0);
+    solver::FootprintSource source;
+    std::vector<Vec3> solid;
+    for (const double y : {-20.0, 20.0})
+      for (const double z : {-30.0, 30.0}) {
+        source.reach_points.emplace_back(0, y, z);
+        solid.emplace_back(0, y, z);
+        solid.emplace_back(100, y, z);
+      }
+    source.solids.push_back(solid);
+    barrier.add_node(0, source, nodes);
+    if (turned) nodes.R[0] = Eigen::AngleAxisd(theta, Vec3::UnitZ()).toRotationMatrix();
+    nodes.f[0].setZero();
+    nodes.m[0].setZero();
+    barrier.apply(nodes, nodes.mass, 0, 1e-3);
+    const double area = turned ? 60 * (40 * std::cos(theta) + 100 * std::sin(theta)) : 2400.0;
+    std::printf("measured: %s member: force %.5f kN (hand %.5f), moment about up %.3f kN mm\n",
+                turned ? "turned" : "unturned", barrier.record().force, area * 0.001,
+                nodes.m[0].z());
+    EXPECT_NEAR(barrier.record().force, area * 0.001, 1e-9);
+    EXPECT_NEAR(nodes.f[0].x(), area * 0.001, 1e-9);
+    const double moment = turned ? -area * 0.001 * 20 * std::cos(theta) : 0.0;
+    EXPECT_NEAR(nodes.m[0].z(), moment, 1e-6);
+    EXPECT_NEAR(nodes.m[0].y(), 0, 1e-9);
+  }
 }
 
 TEST(Barrier, SlidingAcrossTheFacePloughsWithTheEnergyItCrushes) {

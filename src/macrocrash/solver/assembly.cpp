@@ -942,6 +942,8 @@ void Simulation::follow_shortening() {
   constexpr double kShortening = 0.95;
   bool any = skin_neighbour_nearer_;
   skin_neighbour_nearer_ = false;
+  // A footprint turned into a larger shadow stiffens its barrier contact (§15.4).
+  for (const CrushableBarrier& b : barriers_) any = any || b.footprints_grew();
   ElementGroup::StepGrowth growth;
   for (const auto& g : groups_) g->step_growth(growth);
   const double bound = std::min(1 + growth.rise, std::max(growth.largest, 1.0));
@@ -949,6 +951,7 @@ void Simulation::follow_shortening() {
   if (!any) return;
   ++step_recomputations_;
   for (const auto& g : groups_) g->mark_lengths();
+  for (CrushableBarrier& b : barriers_) b.mark_areas();
   // With control.mass_scaling_dt, mass is added instead where the step would fall below it,
   // enough that it stays there until the next recomputation (docs/derivations.md §6).
   if (control_.mass_scaling_dt) scale_masses_to(*control_.mass_scaling_dt / kShortening);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -204,8 +205,11 @@ double CrushableBarrier::covered_fraction(const FacePolygon& p, int i, int j) co
   }
   if (inside(p, {a0, b0}) && inside(p, {a1, b0}) && inside(p, {a1, b1}) && inside(p, {a0, b1}))
     return 1.0;
-  // Sutherland-Hodgman: the polygon clipped by the cell's four sides.
-  FacePolygon poly = p, next;
+  // Sutherland-Hodgman: the polygon clipped by the cell's four sides (in scratch buffers: a
+  // turned footprint is clipped at every cell on its edge, every step).
+  FacePolygon& poly = clip_poly_;
+  FacePolygon& next = clip_next_;
+  poly = p;
   auto clip = [&](int axis, double bound, bool keep_below) {
     next.clear();
     auto in = [&](const Point2& q) { return keep_below ? q[axis] <= bound : q[axis] >= bound; };
@@ -227,15 +231,118 @@ double CrushableBarrier::covered_fraction(const FacePolygon& p, int i, int j) co
   return poly.size() < 3 ? 0.0 : std::clamp(polygon_area(poly) / cell_area_, 0.0, 1.0);
 }
 
-void CrushableBarrier::add_node(std::size_t node, double reach, std::vector<FacePolygon> footprint,
+void CrushableBarrier::add_node(std::size_t node, const FootprintSource& source,
                                 const NodeStore& nodes) {
-  double area = 0;
-  for (const FacePolygon& p : footprint) area += polygon_area(p);
-  if (!(area > 0)) return;
-  const double depth = face_coordinates(nodes.x[node])[2] + reach;
-  nodes_.push_back({node, reach, std::move(footprint), area, depth});
+  Candidate c;
+  c.node = node;
+  // Kept in the node's frame, so that they turn with it.
+  const Mat3& R0 = nodes.R[node];
+  c.radius = 0;
+  for (const auto& solid : source.solids) {
+    std::vector<Vec3> local;
+    for (const Vec3& p : solid) {
+      local.push_back(R0.transpose() * p);
+      c.radius = std::max(c.radius, p.norm());
+    }
+    c.solids.push_back(std::move(local));
+  }
+  for (const Vec3& p : source.reach_points) c.reach_points.push_back(R0.transpose() * p);
+  for (const auto& [centre, r] : source.spheres) {
+    c.spheres.emplace_back(R0.transpose() * centre, r);
+    c.radius = std::max(c.radius, centre.norm() + r);
+  }
+  c.rectangles = source.rectangles;
+  c.turned = R0;
+  c.area = 0;
+  c.lead_weight = 0;
+  follow_rotation(c, R0, -std::numeric_limits<double>::infinity());
+  if (!(c.area > 0)) return;
+  c.marked_area = c.area;
+  c.last_depth = face_coordinates(nodes.x[node])[2] + c.reach;
+  nodes_.push_back(std::move(c));
   node_force_.push_back(0);
   swept_.push_back(0);
+}
+
+// A pressing node turns its footprint by at most this angle (rad) before its polygons are taken
+// afresh: their points then stand at most 1e-5 of their distance from the node off where they
+// are. The reach and the leading point follow the rotation every step.
+constexpr double kFootprintTurn = 1e-5;
+
+void CrushableBarrier::follow_rotation(Candidate& c, const Mat3& R, double behind) {
+  // The leading point: a soft maximum of how far the points stand out towards the face, over
+  // kLeadSmoothing, so that an end-on section turning from square is pressed at a lead that
+  // moves continuously from its middle to its leading corner (over more steps than one: a
+  // kink there, pressing one corner or the other, broke the energy balance). The reach is the
+  // soft maximum, shifted to be the largest at t = 0 (and then within kLeadSmoothing times the
+  // log of the number of points leading at t = 0 of it); the lead its gradient, the points'
+  // centroid weighted by exp(out / kLeadSmoothing), so that the lead's motion is the reach's.
+  constexpr double kLeadSmoothing = 0.05;  // mm
+  const Vec3 n_local = R.transpose() * spec_.normal;
+  double top = -std::numeric_limits<double>::infinity();
+  for (const Vec3& p : c.reach_points) top = std::max(top, -p.dot(n_local));
+  for (const auto& [centre, r] : c.spheres) top = std::max(top, -centre.dot(n_local) + r);
+  double reach = 0, weights = 0;
+  Vec3 lead = Vec3::Zero();
+  int leading = 0;
+  auto offer = [&](const Vec3& p_local) {
+    const double below = -p_local.dot(n_local) - top;
+    if (below < -40 * kLeadSmoothing) return;  // a weight below 4e-18
+    const double w = std::exp(below / kLeadSmoothing);
+    weights += w;
+    lead += w * p_local;
+    ++leading;
+  };
+  for (const Vec3& p : c.reach_points) offer(p);
+  for (const auto& [centre, r] : c.spheres) offer(centre - r * n_local);
+  if (leading == 0) {  // only given rectangles: they press at the node
+    reach = 0;
+    weights = 1;
+    leading = 1;
+  } else {
+    if (!(c.lead_weight > 0)) c.lead_weight = weights;  // t = 0
+    reach = top + kLeadSmoothing * std::log(weights / c.lead_weight);
+  }
+  lead /= weights;
+  c.reach = reach;
+  c.lead = R * lead;
+  const double front = spec_.bumper ? spec_.bumper->depth : 0.0;
+  const bool pressing = behind + reach + front > 0;
+  // The polygons: refreshed once the node has turned by kFootprintTurn since they were taken,
+  // while it presses (the fresh area a turn sweeps is then paid by that step's motion); a node
+  // not pressing takes them when it next presses.
+  if (!c.footprint.empty()) {
+    if (!pressing) return;
+    const double cos_turn = 0.5 * ((c.turned.transpose() * R).trace() - 1);
+    if (cos_turn > std::cos(kFootprintTurn)) return;
+  }
+  c.turned = R;
+  c.footprint.clear();
+  const Vec3 across_local = R.transpose() * across_, up_local = R.transpose() * spec_.up;
+  for (const auto& solid : c.solids) {
+    hull_points_.clear();
+    for (const Vec3& p : solid) hull_points_.push_back({p.dot(across_local), p.dot(up_local)});
+    if (FacePolygon hull = convex_hull(hull_points_); !hull.empty())
+      c.footprint.push_back(std::move(hull));
+  }
+  for (const auto& [centre, r] : c.spheres) {
+    const double a = centre.dot(across_local), b = centre.dot(up_local);
+    FacePolygon circle;
+    for (int j = 0; j < 32; ++j) {
+      const double phi = 2 * std::numbers::pi * j / 32;
+      circle.push_back({a + r * std::cos(phi), b + r * std::sin(phi)});
+    }
+    c.footprint.push_back(std::move(circle));
+  }
+  for (const FacePolygon& p : c.rectangles) c.footprint.push_back(p);
+  c.area = 0;
+  for (const FacePolygon& p : c.footprint) c.area += polygon_area(p);
+  if (c.area > c.marked_area / (0.95 * 0.95)) grew_ = true;
+}
+
+void CrushableBarrier::mark_areas() {
+  for (Candidate& c : nodes_) c.marked_area = c.area;
+  grew_ = false;
 }
 
 double CrushableBarrier::stiffness(std::size_t k) const {
@@ -260,11 +367,13 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
   FacePolygon& shifted = shifted_;
   contributions_.clear();
   for (std::size_t k = 0; k < nodes_.size(); ++k) {
-    const Candidate& c = nodes_[k];
+    Candidate& c = nodes_[k];
     const auto [a, b, behind] = face_coordinates(nodes.x[c.node]);
-    depth[k] = behind + c.reach;
     node_force_[k] = 0;
     swept_[k] = 0;
+    // Far from the face (by more than the footprint's radius) its turning does not matter yet.
+    if (behind + c.radius + front > 0) follow_rotation(c, nodes.R[c.node], behind);
+    depth[k] = behind + c.reach;
     if (depth[k] + front <= 0) continue;
     for (const FacePolygon& poly : c.footprint) {
       shifted = poly;
@@ -414,22 +523,35 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
     Candidate& c = nodes_[k];
     c.last_depth = depth[k];
     if (node_force_[k] > 0) {
-      nodes.f[c.node] += node_force_[k] * spec_.normal;
+      // At the leading point, whose depth the columns' compression follows: its moment about
+      // the node is what the node's turning does against them.
+      const Vec3 F = node_force_[k] * spec_.normal;
+      nodes.f[c.node] += F;
+      nodes.m[c.node] += c.lead.cross(F);
       total += node_force_[k];
     }
     if (swept_[k] > 0) {
       // Ploughing: the work of crushing the area newly covered, as a force against the node's
-      // motion across the face, never more than stops that motion within the step. What that
-      // bound leaves unpaid (a node that cannot slide on at depth: it would have stuck) is not
-      // booked, so that the barrier holds only energy the structure gave it (§15.3).
+      // motion across the face and a moment against its turning (which sweeps the footprint
+      // over fresh area too), in proportion to the speeds of the footprint's points they give
+      // (the turning's at the footprint's radius); never more than stops either motion within
+      // the step. What that bound leaves unpaid (a node that cannot slide on at depth: it would
+      // have stuck) is not booked, so that the barrier holds only energy the structure gave it
+      // (§15.3).
       const Vec3& v = nodes.v[c.node];
       const Vec3 vt = v - v.dot(spec_.normal) * spec_.normal;
-      const double s = vt.norm();
+      const Vec3 w = nodes.R[c.node] * nodes.w[c.node];
+      const double inertia = nodes.inertia[c.node].minCoeff();
+      const double r2 = inertia > 0 ? c.radius * c.radius : 0.0;
+      const double s2 = vt.squaredNorm(), t2 = r2 * w.squaredNorm();
       double paid = 0;
-      if (s * dta > 1e-12) {
-        const double ft = std::min(swept_[k] / (s * dta), contact_mass[c.node] * s / dta);
-        nodes.f[c.node] -= ft * vt / s;
-        paid = ft * s * dta;
+      if ((s2 + t2) * dta > 1e-12) {
+        const double coefficient = swept_[k] / ((s2 + t2) * dta);  // kN per mm/ms
+        const double ct = std::min(coefficient, contact_mass[c.node] / dta);
+        const double cr = r2 > 0 ? std::min(coefficient, inertia / (r2 * dta)) : 0.0;
+        nodes.f[c.node] -= ct * vt;
+        nodes.m[c.node] -= cr * r2 * w;
+        paid = (ct * s2 + cr * t2) * dta;
       }
       record_.energy -= swept_[k] - paid;
       record_.unpaid += swept_[k] - paid;
@@ -456,11 +578,7 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
   for (const auto& e : m.elements) spec_of[e.id] = &e;
   for (const model::Barrier& spec : m.barriers) {
     CrushableBarrier barrier(spec);
-    const Vec3 across = spec.up.cross(spec.normal).normalized();
-    std::vector<std::vector<FacePolygon>> footprint(n_user);
-    std::vector<double> reach(n_user, 0.0);
-    std::vector<char> reached(n_user, 0);
-    auto face = [&](const Vec3& d) { return Point2{d.dot(across), d.dot(spec.up)}; };
+    std::vector<FootprintSource> footprint(n_user);
     for (const auto& g : groups_) {
       if (const std::string type = g->type_name(); type != "beam" && type != "superbeam") continue;
       for (std::size_t e = 0; e < g->size(); ++e) {
@@ -477,34 +595,38 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
           const Vec3 x0 = nodes_.x[at.node];
           const Vec3 section = x0 + at.offset;  // node frames are global at t = 0
           const Vec3 half = 0.5 * (nodes_.x[other.node] + other.offset - section);
-          std::vector<Point2> points;
-          double out = -std::numeric_limits<double>::infinity();
-          for (const auto& [y, z] : outline) {
+          // The outline's convex hull: a prism's shadow is the hull of its ends' hull vertices
+          // (a flat outline, which has none, as it is).
+          const FacePolygon hull = convex_hull({outline.begin(), outline.end()});
+          std::vector<Vec3> solid;
+          for (const auto& [y, z] :
+               hull.empty() ? FacePolygon(outline.begin(), outline.end()) : hull) {
             const Vec3 p = section + y * at.frame.col(1) + z * at.frame.col(2) - x0;
-            out = std::max(out, -p.dot(spec.normal));
-            points.push_back(face(p));
-            points.push_back(face(p + half));
+            footprint[at.node].reach_points.push_back(p);
+            solid.push_back(p);
+            solid.push_back(p + half);
           }
-          reach[at.node] = reached[at.node] ? std::max(reach[at.node], out) : out;
-          reached[at.node] = 1;
-          if (FacePolygon hull = convex_hull(points); !hull.empty())
-            footprint[at.node].push_back(std::move(hull));
+          footprint[at.node].solids.push_back(std::move(solid));
         }
       }
     }
     for (const model::BarrierFootprint& f : spec.footprints)
       for (int id : f.nodes) {
         const double a = 0.5 * f.width, b = 0.5 * f.height;
-        footprint[std::size_t(node_index(id))].push_back({{-a, -b}, {a, -b}, {a, b}, {-a, b}});
+        footprint[std::size_t(node_index(id))].rectangles.push_back(
+            {{-a, -b}, {a, -b}, {a, b}, {-a, b}});
       }
     std::vector<char> applies(n_user, spec.nodes.empty() ? 1 : 0);
     for (int id : spec.nodes) applies[std::size_t(node_index(id))] = 1;
     const double front = spec.bumper ? spec.bumper->depth : 0.0;
     for (std::size_t i = 0; i < n_user; ++i) {
       if (!applies[i] || !active_[i] || footprint[i].empty()) continue;
+      double reach =
+          footprint[i].reach_points.empty() ? 0.0 : -std::numeric_limits<double>::infinity();
+      for (const Vec3& p : footprint[i].reach_points) reach = std::max(reach, -p.dot(spec.normal));
       // A node already inside the block's volume would be thrown out with energy nothing gave.
       const auto [a, b, behind] = barrier.face_coordinates(nodes_.x[i]);
-      const double depth = behind + reach[i] + front;
+      const double depth = behind + reach + front;
       if (depth > 1e-6 && std::abs(a) < 0.5 * spec.block.width &&
           std::abs(b) < 0.5 * spec.block.height && behind < spec.block.depth)
         throw error_at(
@@ -512,47 +634,46 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
             fmt::format("node {} starts {:.4g} mm inside barrier '{}'{}: move it onto "
                         "or in front of the barrier's face",
                         node_ids_[i], depth, spec.name, spec.bumper ? " (its bumper's face)" : ""));
-      barrier.add_node(i, reach[i], std::move(footprint[i]), nodes_);
+      barrier.add_node(i, footprint[i], nodes_);
     }
     // Bodies with a contact box or sphere meet the barrier with its shadow, at their centre.
     for (std::size_t r = 0; r < m.rigid_bodies.size(); ++r) {
       const auto& c = m.rigid_bodies[r].contact;
       if (!c) continue;
       const std::size_t k = rigid_[r].master;
-      std::vector<Vec3> points;
+      FootprintSource body;
       if (c->sphere) {
-        for (int j = 0; j < 32; ++j) {
-          const double phi = 2 * std::numbers::pi * j / 32;
-          points.push_back(c->centre +
-                           c->radius * (std::cos(phi) * across + std::sin(phi) * spec.up));
-        }
+        body.spheres.emplace_back(c->centre - nodes_.x[k], c->radius);
       } else {
-        points = box_corners(c->centre, c->axes, c->half_sizes);
+        std::vector<Vec3> corners;
+        for (const Vec3& p : box_corners(c->centre, c->axes, c->half_sizes))
+          corners.push_back(p - nodes_.x[k]);
+        body.reach_points = corners;
+        body.solids.push_back(std::move(corners));
       }
-      double out = -std::numeric_limits<double>::infinity();
-      std::vector<Point2> shadow;
-      for (const Vec3& p : points) {
-        out = std::max(out, -(p - nodes_.x[k]).dot(spec.normal));
-        shadow.push_back(face(p - nodes_.x[k]));
-      }
-      if (c->sphere) out = -(c->centre - nodes_.x[k]).dot(spec.normal) + c->radius;
-      if (FacePolygon hull = convex_hull(shadow); !hull.empty())
-        barrier.add_node(k, out, {std::move(hull)}, nodes_);
+      barrier.add_node(k, body, nodes_);
     }
     barriers_.push_back(std::move(barrier));
   }
 }
 
 double Simulation::barrier_frequency() const {
-  // The barriers' stiffness on a node is along their normals: at most the sum of them.
-  std::vector<double> stiffness(nodes_.size(), 0.0);
+  // The barriers' stiffness on a node is along their normals: at most the sum of them; acting
+  // at a footprint's leading point it also turns the node, at most with the stiffness times the
+  // footprint's radius squared over the node's least rotary inertia.
+  std::vector<double> stiffness(nodes_.size(), 0.0), turning(nodes_.size(), 0.0);
   for (const CrushableBarrier& b : barriers_)
-    for (std::size_t k = 0; k < b.candidates(); ++k)
+    for (std::size_t k = 0; k < b.candidates(); ++k) {
       stiffness[b.candidate_node(k)] += b.stiffness(k);
+      turning[b.candidate_node(k)] += b.stiffness(k) * b.lever(k) * b.lever(k);
+    }
   double w2 = 0;
-  for (std::size_t i = 0; i < nodes_.size(); ++i)
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
     if (stiffness[i] > 0 && contact_mass_[i] > 0)
       w2 = std::max(w2, stiffness[i] / contact_mass_[i]);
+    if (const double inertia = nodes_.inertia[i].minCoeff(); turning[i] > 0 && inertia > 0)
+      w2 = std::max(w2, turning[i] / inertia);
+  }
   return std::sqrt(w2);
 }
 

@@ -4,12 +4,14 @@
 // with their permanent crush) over the fraction of the cell it covers, so an offset impact loads
 // only the cells it covers, neighbours along a member share the cells on their common edge and
 // unloading is elastic. A node's footprint is the shadow of its sections on the face (or a
-// rectangle given in the model file); the column stresses times the covered areas push the
-// node. The columns' energy (stored and dissipated) enters the run's energy balance.
+// rectangle given in the model file), turning with the node; the column stresses times the
+// covered areas push the node at its footprint's leading point. The columns' energy (stored and
+// dissipated) enters the run's energy balance.
 #pragma once
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "macrocrash/model/model.hpp"
@@ -57,21 +59,40 @@ struct BarrierRecord {
   double unpaid = 0;     // crushing by sliding footprints that their motion could not pay, J
 };
 
+// What a node meets the barrier with, in global axes relative to the node at t = 0: solids
+// (point sets whose shadows on the face are convex polygons: an element end's section outline
+// at the node and at the element's middle, a body's contact box), the points whose depth is the
+// node's (an element end's outline at the node, a box's corners), spheres (a body's contact
+// sphere: centre and radius) and rectangles given in face coordinates. Solids, points and
+// spheres turn with the node; the rectangles do not (the model gives them on the face).
+struct FootprintSource {
+  std::vector<std::vector<Vec3>> solids;
+  std::vector<Vec3> reach_points;
+  std::vector<std::pair<Vec3, double>> spheres;
+  std::vector<FacePolygon> rectangles;
+  bool empty() const { return solids.empty() && spheres.empty() && rectangles.empty(); }
+};
+
 class CrushableBarrier {
  public:
   explicit CrushableBarrier(const model::Barrier& spec);
 
-  // A node that may strike the barrier: how far its sections stand out from it towards the face
-  // (mm, as a wall's reach) and its footprint, polygons in face coordinates relative to the node.
-  void add_node(std::size_t node, double reach, std::vector<FacePolygon> footprint,
-                const NodeStore& nodes);
+  // A node that may strike the barrier with what its footprint is made of.
+  void add_node(std::size_t node, const FootprintSource& source, const NodeStore& nodes);
   // The barrier's forces at the current positions added to nodes.f, the cells updated, and the
   // record's force, impulse (over dta) and energy. contact_mass bounds the ploughing force.
   void apply(NodeStore& nodes, const std::vector<double>& contact_mass, double time, double dta);
 
   // The largest contact stiffness any node can meet, kN/mm: the stiffest column's elastic
-  // stiffness over the node's footprint (clipped to the face), for the stable step.
+  // stiffness over the node's footprint (clipped to the face), for the stable step; and the
+  // farthest its footprint's points stand from the node (mm), the lever of that stiffness on
+  // the node's rotation.
   double stiffness(std::size_t candidate) const;
+  double lever(std::size_t candidate) const { return nodes_[candidate].radius; }
+  // Whether a footprint has grown, by turning, beyond the slack of the step chosen on the
+  // areas of the last mark_areas() (docs/derivations.md §15.4).
+  bool footprints_grew() const { return grew_; }
+  void mark_areas();
   std::size_t candidates() const { return nodes_.size(); }
   std::size_t candidate_node(std::size_t k) const { return nodes_[k].node; }
   // Face coordinates and depth behind the face of a point (positive: inside the barrier).
@@ -82,11 +103,27 @@ class CrushableBarrier {
  private:
   struct Candidate {
     std::size_t node;
-    double reach;
+    // What the footprint is made of, in the node's frame (FootprintSource).
+    std::vector<std::vector<Vec3>> solids;
+    std::vector<Vec3> reach_points;
+    std::vector<std::pair<Vec3, double>> spheres;
+    std::vector<FacePolygon> rectangles;
+    double radius;  // farthest point of the solids and spheres from the node, mm
+    // The footprint at the node's rotation `turned` (polygons in face coordinates relative to
+    // the node), refreshed when the node has turned by more than kFootprintTurn since.
+    Mat3 turned;
     std::vector<FacePolygon> footprint;
-    double area;        // sum of the footprint's polygons, mm^2
-    double last_depth;  // depth of its face behind the barrier face at the last step
+    double area;         // sum of the footprint's polygons, mm^2
+    double marked_area;  // area at the last mark_areas()
+    double reach;        // how far its leading point stands out from the node towards the face
+    Vec3 lead;           // its leading point(s) (their centroid) relative to the node, global
+    double lead_weight;  // the leading points' weight at t = 0 (follow_rotation)
+    double last_depth;   // depth of its face behind the barrier face at the last step
   };
+  // Refreshes the reach and leading point of a candidate at its node's rotation R, and its
+  // footprint polygons once the node has turned far enough from where they were taken while it
+  // presses (`behind`: its node's depth behind the face).
+  void follow_rotation(Candidate& c, const Mat3& R, double behind);
   // Cell range [lo, hi] along one face axis that overlaps [a, b].
   std::array<int, 2> cell_range(double a, double b, int axis) const;
   // The fraction of cell (i, j) that a polygon (face coordinates) covers.
@@ -120,7 +157,10 @@ class CrushableBarrier {
   std::vector<int> covered_, covering_;
   std::vector<double> node_force_, swept_, depth_;  // per candidate
   FacePolygon shifted_;
+  mutable FacePolygon clip_poly_, clip_next_;  // covered_fraction's scratch
+  std::vector<std::array<double, 2>> hull_points_;
   long step_ = 0;
+  bool grew_ = false;
   BarrierRecord record_;
 };
 
