@@ -307,6 +307,53 @@ TEST(Barrier, TurnedMemberPressesWithItsTurnedShadowAtItsLeadingCorner) {
   }
 }
 
+TEST(Barrier, FootprintsTakingACellOverFromEachOtherHandOverItsStoredEnergy) {
+  // Two held nodes with the same 100 x 100 mm footprint over one cell (1 MPa plateau, elastic to
+  // 5 mm: compliance 500 mm / 0.1 GPa). First A is 10 mm in and B 8.5 mm (more than the 1 mm
+  // within which depths count as equal): A crushes the cell to a 5 mm set and stores
+  // 0.5 * 5000 * 0.001^2 GPa mm = 25 J over its 10^4 mm^2. Then they swap depths in one step:
+  // B takes the
+  // cell over, loaded as A left it, at the same stress. Nothing is crushed or stored afresh, so
+  // the barrier's energy stays what A gave it, and no ploughing is left unpaid (taking the
+  // stored energy afresh would leave 25 J unpaid: neither node moves to pay it).
+  model::Barrier spec;
+  spec.name = "block";
+  spec.block.width = spec.block.height = 100;
+  spec.block.depth = 500;
+  spec.block.plateau_stress = 0.001;
+  spec.block.modulus = 0.1;
+  spec.block.densification_strain = 0.8;
+  spec.cell_size = 100;
+  solver::CrushableBarrier barrier(spec);
+  solver::NodeStore nodes;
+  nodes.resize(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    nodes.mass[i] = 1;
+    solver::FootprintSource source;
+    source.rectangles.push_back({{-50, -50}, {50, -50}, {50, 50}, {-50, 50}});
+    barrier.add_node(i, source, nodes);
+  }
+  auto press = [&](double depth_a, double depth_b) {
+    nodes.x[0] = Vec3(-depth_a, 0, 0);
+    nodes.x[1] = Vec3(-depth_b, 0, 0);
+    for (std::size_t i = 0; i < 2; ++i) nodes.f[i].setZero();
+    barrier.apply(nodes, nodes.mass, 0, 1e-3);
+  };
+  // A pressed in, then B to 8.5 mm (behind A's 10: it takes nothing), both in 0.01 mm steps.
+  for (int k = 1; k <= 1000; ++k) press(0.01 * k, 0);
+  for (int k = 1; k <= 850; ++k) press(10, 0.01 * k);
+  const double after_a = barrier.record().energy, unpaid_a = barrier.record().unpaid;
+  press(8.5, 10);
+  std::printf("measured: energy %.6f J with A in, %.6f J once B took over, unpaid %.3g J\n",
+              after_a, barrier.record().energy, barrier.record().unpaid - unpaid_a);
+  // A's work: the crush 10^4 * 0.001 * 5 = 50 J and the stored 25 J.
+  EXPECT_NEAR(after_a, 75.0, 1e-6);
+  EXPECT_NEAR(nodes.f[1].x(), 10.0, 1e-9);  // B presses with the plateau over the cell
+  EXPECT_NEAR(nodes.f[0].x(), 0.0, 1e-12);
+  EXPECT_NEAR(barrier.record().energy, after_a, 1e-9);
+  EXPECT_LT(barrier.record().unpaid - unpaid_a, 1e-9);
+}
+
 TEST(Barrier, SlidingAcrossTheFacePloughsWithTheEnergyItCrushes) {
   // The mass strikes at 10 m/s with 5 m/s across the face: along the normal it stops as
   // square on (52.5 mm), and the cells it sweeps across at depth are paid for by a force against

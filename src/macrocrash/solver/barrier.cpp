@@ -353,6 +353,34 @@ double CrushableBarrier::stiffness(std::size_t k) const {
   return std::min(nodes_[k].area, face) / compliance;
 }
 
+void CrushableBarrier::hand_over(std::size_t begin, double& area, double& energy) const {
+  // The fractions of the cell its contributions press this step (as apply() shares them out,
+  // deepest first), and what each column pressing it at the last step gives up of its area:
+  // another, deeper now, takes that over, loaded as it is. Without this, two footprints whose
+  // depths cross back and forth (a body's box and a rail's end deep in the block) each charged
+  // the elastic energy under the cell afresh at every change of hands, 27 J a cell, and the
+  // structure could not pay it (unbooked ploughing).
+  const std::size_t cell = by_cell_[begin].cell;
+  const bool bumpered = bumpered_[cell];
+  double compliance = layers_[1].compliance;
+  if (bumpered) compliance += layers_[0].compliance;
+  area = energy = 0;
+  for (const Column& c : columns_[cell]) {
+    if (!(c.pressed > 0)) continue;
+    double used = 0, now = 0;
+    for (std::size_t e = begin; e < by_cell_.size() && by_cell_[e].cell == cell; ++e) {
+      const double f = std::min(by_cell_[e].fraction, 1 - used);
+      if (f <= 1e-12) continue;
+      used += f;
+      if (by_cell_[e].candidate == std::size_t(c.candidate)) now = f;
+    }
+    if (const double gone = c.pressed - now; gone > 0) {
+      area += gone;
+      energy += gone * 0.5 * compliance * c.stress * c.stress;
+    }
+  }
+}
+
 void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contact_mass, double time,
                              double dta) {
   ++step_;
@@ -441,10 +469,13 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
   // sets, plus the pressed fraction's elastic energy. What of its change the node's normal work
   // does not explain is its footprint moving across the face onto fresh area: the node pays it
   // through a ploughing force against its motion across the face.
-  double used = 0;
+  double used = 0, handed_area = 0, handed_energy = 0;
   for (std::size_t e = 0; e < by_cell_.size(); ++e) {
     const Contribution& q = by_cell_[e];
-    if (e == 0 || by_cell_[e - 1].cell != q.cell) used = 0;
+    if (e == 0 || by_cell_[e - 1].cell != q.cell) {
+      used = 0;
+      hand_over(e, handed_area, handed_energy);
+    }
     const double f = std::min(q.fraction, 1 - used);
     if (f <= 1e-12) continue;
     used += f;
@@ -496,6 +527,16 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
       change -= (crushed - col->crushed) * std::min(floor, work_after);
     }
     change += 0.5 * compliance * (f * p * p - f_old * p_old * p_old);
+    // Pressed area it takes over from the others in the cell comes with the elastic energy
+    // stored under it, which stays in the barrier's (hand_over): only what its own stress adds
+    // to that is stored afresh.
+    if (const double gain = f - f_old; gain > 0 && handed_area > 1e-12) {
+      const double taken = std::min(gain, handed_area);
+      const double per_area = handed_energy / handed_area;
+      change -= taken * std::min(per_area, 0.5 * compliance * p * p);
+      handed_energy -= taken * per_area;
+      handed_area -= taken;
+    }
     change *= cell_area_;
     record_.energy += change;
     // Normal work: trapezoidal in the stress over the compression the node moved through.

@@ -120,6 +120,9 @@ class CrushableBarrier {
     double lead_weight;  // the leading points' weight at t = 0 (follow_rotation)
     double last_depth;   // depth of its face behind the barrier face at the last step
   };
+  // The pressed area (fraction of the cell) and its stored elastic energy (per cell area) that
+  // the columns of the cell of by_cell_[begin] give up this step to the others there.
+  void hand_over(std::size_t begin, double& area, double& energy) const;
   // Refreshes the reach and leading point of a candidate at its node's rotation R, and its
   // footprint polygons once the node has turned far enough from where they were taken while it
   // presses (`behind`: its node's depth behind the face).
