@@ -137,6 +137,45 @@ TEST(Barrier, MassStopsAtTheCrushDistanceAndReboundsWithTheElasticEnergy) {
   EXPECT_LT(r.worst, 0.01);
 }
 
+TEST(Barrier, WhatCrushesThroughTheBlockStopsAtItsBacking) {
+  // The mass at 20 m/s (2000 J) into a block only 30 mm deep: its plateau (10 kN to the
+  // densified set 30 * (0.8 - 0.01) = 23.7 mm) and the densified block, solid at 100 MPa, take
+  // some 900 J before the mass is 30 mm in, at the block's back. There the rigid block the
+  // barrier stands on stops it: it never goes deeper, and the backing's impulse and the
+  // barrier's add up to the mass's momentum change. With `backing: false` it goes on through.
+  for (const bool backing : {true, false}) {
+    const auto m = testing::model_from(
+        mass_into_barrier(backing ? "" : ", backing: false", 0, "20 m/s", 30), "barrier_back");
+    Simulation sim(m);
+    double deepest = 0, worst = 0;
+    while (sim.time() < 10) {
+      sim.compute();
+      worst = std::max(worst, sim.energies().balance_error);
+      deepest = std::max(deepest, -sim.nodes().x[0].x());
+      sim.advance();
+    }
+    sim.compute();
+    const double v_end = sim.velocity(0).x();  // m/s, positive: leaving
+    const double impulse =
+        sim.barriers()[0].record().impulse + (backing ? sim.walls()[0].impulse : 0.0);
+    std::printf(
+        "measured: %s backing: deepest %.4f mm, end velocity %.4f m/s, impulses %.4f N s "
+        "(momentum change %.4f), balance %.2e\n",
+        backing ? "with" : "without", deepest, v_end, impulse, 10 * (20 + v_end), worst);
+    if (backing) {
+      ASSERT_EQ(sim.walls().size(), 1u);
+      EXPECT_EQ(sim.walls()[0].name, "odb_backing");
+      EXPECT_LE(deepest, 30 + 1e-6);
+      EXPECT_GT(sim.walls()[0].impulse, 0);
+      EXPECT_NEAR(impulse, 10 * (20 + v_end), 1e-3 * 200);
+      EXPECT_LT(worst, 0.01);
+    } else {
+      EXPECT_TRUE(sim.walls().empty());
+      EXPECT_GT(deepest, 30.5);
+    }
+  }
+}
+
 TEST(Barrier, OffsetImpactLoadsOnlyTheCoveredFace) {
   // The footprint's centre on the face's edge (y = 500): half of it, 50 x 100 mm, meets the
   // block, 5 kN: it stops after 100 + 2.5 mm. A footprint wholly beside the face passes by.

@@ -199,6 +199,14 @@ struct Barrier {
   double cell_size = 10;
   std::vector<int> nodes;  // empty: every node
   std::vector<BarrierFootprint> footprints;
+  // The rigid block the barrier is fixed to: a rigid wall at the back of the main block, of the
+  // face's size unless given, meeting the nodes the barrier meets (surface: sections) and the
+  // bodies' skins; what crushes through the honeycomb stops there.
+  struct Backing {
+    bool on = true;
+    double width = 0, height = 0;  // 0: the block's face
+    double friction = 0;
+  } backing;
   Source source;
 };
 

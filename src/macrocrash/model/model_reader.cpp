@@ -793,7 +793,7 @@ class ModelReader {
   }
 
   // barriers: [{name, point, normal, up, width, height, depth, plateau_stress, modulus,
-  // densification_strain, densification_modulus, cell_size, nodes, footprints, bumper}]
+  // densification_strain, densification_modulus, cell_size, nodes, footprints, bumper, backing}]
   // (docs/model-file.md `barriers`, docs/derivations.md §15).
   void read_barriers() {
     const YAML::Node bs = list("barriers");
@@ -805,7 +805,7 @@ class ModelReader {
       in_.expect_map(b, key,
                      {"name", "point", "normal", "up", "width", "height", "depth", "plateau_stress",
                       "modulus", "densification_strain", "densification_modulus", "cell_size",
-                      "nodes", "footprints", "bumper"});
+                      "nodes", "footprints", "bumper", "backing"});
       Barrier br;
       br.name =
           b["name"] ? in_.string(b["name"], key + ".name") : "barrier" + std::to_string(i + 1);
@@ -860,6 +860,29 @@ class ModelReader {
           fp.height = in_.positive(in_.require(fs[k], fk, "height"), fk + ".height", u::kLength,
                                    kMaxLength);
           br.footprints.push_back(fp);
+        }
+      }
+      if (const YAML::Node bk = b["backing"]) {
+        const std::string bkey = key + ".backing";
+        if (bk.IsScalar()) {
+          br.backing.on = in_.boolean(bk, bkey);
+        } else {
+          in_.expect_map(bk, bkey, {"width", "height", "friction"});
+          for (const auto& [k, size, face] :
+               {std::tuple{"width", &br.backing.width, br.block.width},
+                std::tuple{"height", &br.backing.height, br.block.height}})
+            if (const YAML::Node v = bk[k]) {
+              *size = in_.positive(v, bkey + "." + k, u::kLength, kMaxLength);
+              if (*size < face * (1 - 1e-9))
+                in_.fail(v, bkey + "." + k,
+                         std::string("is smaller than the block's face (") + k +
+                             "): the block stands on its backing");
+            }
+          if (const YAML::Node f = bk["friction"]) {
+            br.backing.friction = in_.quantity(f, bkey + ".friction", u::kDimensionless);
+            if (br.backing.friction < 0 || br.backing.friction > 10)
+              in_.fail(f, bkey + ".friction", "must lie between 0 and 10");
+          }
         }
       }
       br.source = source(b, key);

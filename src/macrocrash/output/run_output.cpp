@@ -480,7 +480,7 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
     if (k < info.wall_forces_cfc60.size())
       peak_cfc60 =
           *std::max_element(info.wall_forces_cfc60[k].begin(), info.wall_forces_cfc60[k].end());
-    const model::Wall& spec = m.walls[k];
+    const model::Wall& spec = sim.wall_spec(k);
     walls[w.name] = {{"point_mm", vec_json(spec.point)},
                      {"normal", vec_json(spec.normal)},
                      {"velocity_m_per_s", vec_json(spec.velocity)},

@@ -719,9 +719,28 @@ void Simulation::assemble(const model::Model& m) {
     }
   }
 
-  // Walls.
-  if (m.walls.size() > 16) throw error_at(m.walls[16].source, "at most 16 walls");
-  for (const auto& w : m.walls) {
+  // Walls, and the rigid backing of each barrier: a wall of the block's face size (or the
+  // backing's) at the back of its main block, meeting what the barrier meets by its sections'
+  // faces (docs/derivations.md §15.5).
+  std::vector<model::Wall> walls = m.walls;
+  for (const model::Barrier& b : m.barriers) {
+    if (!b.backing.on) continue;
+    model::Wall w;
+    w.name = b.name + "_backing";
+    w.point = b.point - b.block.depth * b.normal;
+    w.normal = b.normal;
+    w.up = b.up;
+    w.width = b.backing.width > 0 ? b.backing.width : b.block.width;
+    w.height = b.backing.height > 0 ? b.backing.height : b.block.height;
+    w.friction = b.backing.friction;
+    w.nodes = b.nodes;
+    w.section_faces = true;
+    w.source = b.source;
+    walls.push_back(std::move(w));
+  }
+  if (walls.size() > 16)
+    throw error_at(walls[16].source, "at most 16 walls (with the barriers' backings)");
+  for (const auto& w : walls) {
     Wall wall{w, std::vector<char>(n, w.nodes.empty() ? 1 : 0), std::vector<double>(n, 0.0)};
     for (int id : w.nodes) wall.applies[index(id)] = 1;
     // A node's reach is the farthest any of its sections stands out along -normal: the outline's

@@ -403,6 +403,9 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
     if (behind + c.radius + front > 0) follow_rotation(c, nodes.R[c.node], behind);
     depth[k] = behind + c.reach;
     if (depth[k] + front <= 0) continue;
+    // A node past the block's back has gone by beside the block (the backing stops what comes
+    // through it): its shadow over the face's edge cells is not over honeycomb any more.
+    if (behind > spec_.block.depth + 1.0) continue;
     for (const FacePolygon& poly : c.footprint) {
       shifted = poly;
       double a0 = std::numeric_limits<double>::infinity(), a1 = -a0, b0 = a0, b1 = -a0;

@@ -120,6 +120,8 @@ class Simulation {
   std::string fastest_node() const;
 
   const std::vector<WallRecord>& walls() const { return wall_records_; }
+  // The k-th wall as it was assembled: the model's walls, then the barriers' backings.
+  const model::Wall& wall_spec(std::size_t k) const { return walls_[k].spec; }
   const std::vector<CrushableBarrier>& barriers() const { return barriers_; }
   const std::vector<BodySkin>& body_skins() const { return skins_; }
   const elements::JointCoreGroup* joint_cores() const { return joint_core_group_; }
