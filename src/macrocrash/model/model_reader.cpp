@@ -865,6 +865,9 @@ class ModelReader {
       if (const YAML::Node bk = b["backing"]) {
         const std::string bkey = key + ".backing";
         if (bk.IsScalar()) {
+          const std::string& word = bk.Scalar();
+          if (word != "true" && word != "false" && word != "yes" && word != "no")
+            in_.fail(bk, bkey, "is true, false or {width, height, friction}, got " + word);
           br.backing.on = in_.boolean(bk, bkey);
         } else {
           in_.expect_map(bk, bkey, {"width", "height", "friction"});
