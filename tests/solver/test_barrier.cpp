@@ -265,23 +265,28 @@ TEST(Barrier, BumperLayerCrushesAfterTheBlock) {
   EXPECT_LT(r.worst, 0.01);
 }
 
+// A 200 mm tube of 40 x 30 x 1.5 mm steel along x in four beams, its front end at the origin and
+// 5 kg at its back.
+const std::string kTubeAlongX =
+    "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+    "sections: {tube: {shape: rectangle, width: 40, height: 30, thickness: 1.5, material: "
+    "steel}}\n"
+    "nodes: {1: [0, 0, 0], 2: [200, 0, 0]}\n"
+    "members: [{id: 1, nodes: [1, 2], type: beam, section: tube, elements: 4}]\n"
+    "elements: [{type: mass, node: 2, mass: 5 kg}]\n";
+
 TEST(Barrier, TubeEndOnMeetsItWithItsOutline) {
   // A 40 x 30 x 1.5 mm tube along x strikes end-on: its footprint is the outline, the walls with
   // half their thickness, 41.5 x 31.5 = 1307.25 mm^2, so the block pushes with 1.30725 kN at
   // most (its plateau). The cells, 3 mm, do not fit the outline: the fractions they cover count.
   const auto m = testing::model_from(
-      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
-      "sections: {tube: {shape: rectangle, width: 40, height: 30, thickness: 1.5, material: "
-      "steel}}\n"
-      "nodes: {1: [0, 0, 0], 2: [200, 0, 0]}\n"
-      "members: [{id: 1, nodes: [1, 2], type: beam, section: tube, elements: 4}]\n"
-      "elements: [{type: mass, node: 2, mass: 5 kg}]\n"
-      "initial_velocity: [{nodes: all, velocity: [-5 m/s, 0, 0]}]\n"
-      "barriers:\n"
-      "  - {name: block, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 100,\n"
-      "     height: 100, depth: 500, plateau_stress: 1 MPa, modulus: 100 MPa,\n"
-      "     densification_strain: 0.8, cell_size: 3}\n"
-      "control: {end_time: 2}\n",
+      kTubeAlongX +
+          "initial_velocity: [{nodes: all, velocity: [-5 m/s, 0, 0]}]\n"
+          "barriers:\n"
+          "  - {name: block, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 100,\n"
+          "     height: 100, depth: 500, plateau_stress: 1 MPa, modulus: 100 MPa,\n"
+          "     densification_strain: 0.8, cell_size: 3}\n"
+          "control: {end_time: 2}\n",
       "barrier_tube");
   Simulation sim(m);
   const double worst = testing::run_to(sim, 2);
@@ -391,6 +396,35 @@ TEST(Barrier, FootprintsTakingACellOverFromEachOtherHandOverItsStoredEnergy) {
   EXPECT_NEAR(nodes.f[0].x(), 0.0, 1e-12);
   EXPECT_NEAR(barrier.record().energy, after_a, 1e-9);
   EXPECT_LT(barrier.record().unpaid - unpaid_a, 1e-9);
+}
+
+TEST(Barrier, TubeTurningAsItCrushesEndOnKeepsTheBalance) {
+  // The 40 x 30 x 1.5 mm tube end-on at 5 m/s, its ends also moving 3 m/s apart across the face
+  // (turning at 30 rad/s): its footprints turn, slide and sweep fresh honeycomb, pressed at
+  // their leading corners. The energy balance holds to 1e-4 only if the barrier books the
+  // ploughing forces' work as the time integration does (it drifted to 1 % by 19 ms when it
+  // booked the swept energy it sized them on).
+  const auto m = testing::model_from(
+      kTubeAlongX +
+          "initial_velocity: [{nodes: [1], velocity: [-5 m/s, -3 m/s, 0]},\n"
+          "                   {nodes: [2], velocity: [-5 m/s, 3 m/s, 0]}]\n"
+          "barriers:\n"
+          "  - {name: block, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 400,\n"
+          "     height: 400, depth: 60, plateau_stress: 1 MPa, modulus: 100 MPa,\n"
+          "     densification_strain: 0.8, cell_size: 5}\n"
+          "control: {end_time: 30}\n",
+      "barrier_turning");
+  Simulation sim(m);
+  const double worst = testing::run_to(sim, 30);
+  const Vec3 axis = sim.nodes().x[1] - sim.nodes().x[0];
+  const double turned = std::atan2(std::abs(axis.y()), std::abs(axis.x())) * 180 / std::numbers::pi;
+  std::printf(
+      "measured: turning tube: turned %.1f deg, barrier %.2f J, unbooked %.2f J, "
+      "balance %.2e\n",
+      turned, sim.barriers()[0].record().energy, sim.barriers()[0].record().unpaid, worst);
+  EXPECT_GT(turned, 10);
+  EXPECT_GT(sim.barriers()[0].record().energy, 30);
+  EXPECT_LT(worst, 1e-4);
 }
 
 TEST(Barrier, SlidingAcrossTheFacePloughsWithTheEnergyItCrushes) {

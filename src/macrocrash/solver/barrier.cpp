@@ -3,6 +3,8 @@
 // sections' outlines). Mechanics and checks: docs/derivations.md §15.
 #include "macrocrash/solver/barrier.hpp"
 
+#include "macrocrash/core/rotation.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -255,6 +257,8 @@ void CrushableBarrier::add_node(std::size_t node, const FootprintSource& source,
   c.turned = R0;
   c.area = 0;
   c.lead_weight = 0;
+  c.x_last = nodes.x[node];
+  c.R_last = nodes.R[node];
   follow_rotation(c, R0, -std::numeric_limits<double>::infinity());
   if (!(c.area > 0)) return;
   c.marked_area = c.area;
@@ -574,32 +578,50 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
       nodes.m[c.node] += c.lead.cross(F);
       total += node_force_[k];
     }
+    // Ploughing: the work of crushing the area newly covered, as a force against the node's
+    // motion across the face and a moment against its turning (which sweeps the footprint over
+    // fresh area too), in proportion to the speeds of the footprint's points they give (the
+    // turning's at the footprint's radius); never more than stops either motion within the
+    // step. The barrier books the work these forces do as the time integration does (the
+    // trapezoidal rule over each step's motion, as the nodes' ledgers: §6), not the swept energy
+    // they were sized on, so that it holds exactly the energy the structure gave it; the swept
+    // energy that work falls short of (a node that would have stuck, or the stop within a step
+    // that the bound makes) is the unbooked ploughing (§15.3).
+    Vec3 plough_force = Vec3::Zero(), plough_moment = Vec3::Zero();
     if (swept_[k] > 0) {
-      // Ploughing: the work of crushing the area newly covered, as a force against the node's
-      // motion across the face and a moment against its turning (which sweeps the footprint
-      // over fresh area too), in proportion to the speeds of the footprint's points they give
-      // (the turning's at the footprint's radius); never more than stops either motion within
-      // the step. What that bound leaves unpaid (a node that cannot slide on at depth: it would
-      // have stuck) is not booked, so that the barrier holds only energy the structure gave it
-      // (§15.3).
       const Vec3& v = nodes.v[c.node];
       const Vec3 vt = v - v.dot(spec_.normal) * spec_.normal;
       const Vec3 w = nodes.R[c.node] * nodes.w[c.node];
       const double inertia = nodes.inertia[c.node].minCoeff();
       const double r2 = inertia > 0 ? c.radius * c.radius : 0.0;
       const double s2 = vt.squaredNorm(), t2 = r2 * w.squaredNorm();
-      double paid = 0;
       if ((s2 + t2) * dta > 1e-12) {
         const double coefficient = swept_[k] / ((s2 + t2) * dta);  // kN per mm/ms
         const double ct = std::min(coefficient, contact_mass[c.node] / dta);
         const double cr = r2 > 0 ? std::min(coefficient, inertia / (r2 * dta)) : 0.0;
-        nodes.f[c.node] -= ct * vt;
-        nodes.m[c.node] -= cr * r2 * w;
-        paid = (ct * s2 + cr * t2) * dta;
+        plough_force = -ct * vt;
+        plough_moment = -cr * r2 * w;
+        nodes.f[c.node] += plough_force;
+        nodes.m[c.node] += plough_moment;
       }
-      record_.energy -= swept_[k] - paid;
-      record_.unpaid += swept_[k] - paid;
+      record_.energy -= swept_[k];
+      record_.unpaid += swept_[k];
     }
+    // The ploughing forces' work over the step just taken (from the last apply to this one):
+    // half of the last step's and half of this one's.
+    if (!c.plough_force.isZero(0) || !c.plough_moment.isZero(0) || !plough_force.isZero(0) ||
+        !plough_moment.isZero(0)) {
+      const Vec3 dx = nodes.x[c.node] - c.x_last;
+      const Vec3 dtheta = c.R_last * rotation::log_map(c.R_last.transpose() * nodes.R[c.node]);
+      const double work = -0.5 * ((c.plough_force + plough_force).dot(dx) +
+                                  (c.plough_moment + plough_moment).dot(dtheta));
+      record_.energy += work;
+      record_.unpaid -= work;
+    }
+    c.plough_force = plough_force;
+    c.plough_moment = plough_moment;
+    c.x_last = nodes.x[c.node];
+    c.R_last = nodes.R[c.node];
   }
   record_.force = total;
   record_.peak = std::max(record_.peak, total);

@@ -119,6 +119,10 @@ class CrushableBarrier {
     Vec3 lead;           // its leading point(s) (their centroid) relative to the node, global
     double lead_weight;  // the leading points' weight at t = 0 (follow_rotation)
     double last_depth;   // depth of its face behind the barrier face at the last step
+    // The ploughing force and moment (global) the node took at the last step, and where it was
+    // then, for their work over the step since.
+    Vec3 plough_force = Vec3::Zero(), plough_moment = Vec3::Zero(), x_last = Vec3::Zero();
+    Mat3 R_last = Mat3::Identity();
   };
   // The pressed area (fraction of the cell) and its stored elastic energy (per cell area) that
   // the columns of the cell of by_cell_[begin] give up this step to the others there.
