@@ -239,7 +239,6 @@ void CrushableBarrier::add_node(std::size_t node, const FootprintSource& source,
   c.node = node;
   // Kept in the node's frame, so that they turn with it.
   const Mat3& R0 = nodes.R[node];
-  c.radius = 0;
   for (const auto& solid : source.solids) {
     std::vector<Vec3> local;
     for (const Vec3& p : solid) {
@@ -255,8 +254,6 @@ void CrushableBarrier::add_node(std::size_t node, const FootprintSource& source,
   }
   c.rectangles = source.rectangles;
   c.turned = R0;
-  c.area = 0;
-  c.lead_weight = 0;
   c.x_last = nodes.x[node];
   c.R_last = nodes.R[node];
   follow_rotation(c, R0, -std::numeric_limits<double>::infinity());

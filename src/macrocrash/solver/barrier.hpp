@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -108,17 +109,18 @@ class CrushableBarrier {
     std::vector<Vec3> reach_points;
     std::vector<std::pair<Vec3, double>> spheres;
     std::vector<FacePolygon> rectangles;
-    double radius;  // farthest point of the solids and spheres from the node, mm
+    double radius = 0;  // farthest point of the solids and spheres from the node, mm
     // The footprint at the node's rotation `turned` (polygons in face coordinates relative to
     // the node), refreshed when the node has turned by more than kFootprintTurn since.
-    Mat3 turned;
+    Mat3 turned = Mat3::Identity();
     std::vector<FacePolygon> footprint;
-    double area;         // sum of the footprint's polygons, mm^2
-    double marked_area;  // area at the last mark_areas()
-    double reach;        // how far its leading point stands out from the node towards the face
-    Vec3 lead;           // its leading point(s) (their centroid) relative to the node, global
-    double lead_weight;  // the leading points' weight at t = 0 (follow_rotation)
-    double last_depth;   // depth of its face behind the barrier face at the last step
+    double area = 0;  // sum of the footprint's polygons, mm^2
+    // area at the last mark_areas() (none before the candidate is added)
+    double marked_area = std::numeric_limits<double>::infinity();
+    double reach = 0;  // how far its leading point stands out from the node towards the face
+    Vec3 lead = Vec3::Zero();  // its leading point(s) (their centroid) from the node, global
+    double lead_weight = 0;    // the leading points' weight at t = 0 (follow_rotation)
+    double last_depth = 0;     // depth of its face behind the barrier face at the last step
     // The ploughing force and moment (global) the node took at the last step, and where it was
     // then, for their work over the step since.
     Vec3 plough_force = Vec3::Zero(), plough_moment = Vec3::Zero(), x_last = Vec3::Zero();
