@@ -92,6 +92,16 @@ std::string mass_into_barrier(const std::string& barrier_extra, double y = 0,
          "control: {end_time: 30, max_dt: 0.002}\n";
 }
 
+// A 200 mm tube of 40 x 30 x 1.5 mm steel along x in four beams, its front end at the origin and
+// 5 kg at its back.
+const std::string kTubeAlongX =
+    "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+    "sections: {tube: {shape: rectangle, width: 40, height: 30, thickness: 1.5, material: "
+    "steel}}\n"
+    "nodes: {1: [0, 0, 0], 2: [200, 0, 0]}\n"
+    "members: [{id: 1, nodes: [1, 2], type: beam, section: tube, elements: 4}]\n"
+    "elements: [{type: mass, node: 2, mass: 5 kg}]\n";
+
 struct Impact {
   double max_crush = 0, peak = 0, impulse = 0, worst = 0, final_velocity = 0, barrier_energy = 0;
   double initial = 0, kinetic = 0;
@@ -174,6 +184,60 @@ TEST(Barrier, WhatCrushesThroughTheBlockStopsAtItsBacking) {
       EXPECT_GT(deepest, 30.5);
     }
   }
+}
+
+TEST(Barrier, ItsBackingLeavesAPrescribedNodeToItsMotionAndStopsBodiesItMeets) {
+  // The tube driven into the 60 mm block at a prescribed 5 m/s on its back node, for 30 ms
+  // (150 mm): the backing cannot hold a node whose motion is prescribed, so it leaves it out
+  // (the model is not refused) while the barrier still meets it. A body's box meets the backing
+  // even when the barrier lists nodes (the barrier meets every body's skin): a 50 kg box at
+  // 10 m/s into the 60 mm block stops at its back, less its skin's crush.
+  {
+    const auto m = testing::model_from(
+        kTubeAlongX +
+            "prescribed: [{nodes: [2], velocity: [-5 m/s, 0, 0]}]\n"
+            "barriers:\n"
+            "  - {name: block, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 400,\n"
+            "     height: 400, depth: 60, plateau_stress: 1 MPa, modulus: 100 MPa,\n"
+            "     densification_strain: 0.8}\n"
+            "control: {end_time: 5}\n",
+        "barrier_prescribed");
+    Simulation sim(m);
+    EXPECT_LT(testing::run_to(sim, 5), 0.01);
+    EXPECT_GT(sim.barriers()[0].record().peak, 1.0);  // the barrier met it
+  }
+  const auto m = testing::model_from(
+      "nodes: {1: [100, -30, 0], 2: [100, 30, 0], 3: [500, 0, 0]}\n"
+      "elements: [{type: mass, node: 3, mass: 1 kg}]\n"
+      "rigid_bodies:\n"
+      "  - {name: engine, nodes: [1, 2], mass: 50 kg, inertia: [1e6, 1e6, 1e6],\n"
+      "     contact: {box: {centre: [100, 0, 0], half_sizes: [50, 50, 50]},\n"
+      "               crush: [[0, 0], [1 mm, 100 kN], [100 mm, 100 kN]]}}\n"
+      "initial_velocity: [{nodes: [1, 2], velocity: [-10 m/s, 0, 0]}]\n"
+      "barriers:\n"
+      "  - {name: block, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 400,\n"
+      "     height: 400, depth: 60, plateau_stress: 0.1 MPa, modulus: 10 MPa,\n"
+      "     densification_strain: 0.8, nodes: [3]}\n"
+      "control: {end_time: 30, max_dt: 0.005}\n",
+      "barrier_body_backing");
+  Simulation sim(m);
+  double deepest = 0;
+  double worst = 0;
+  while (sim.time() < 30) {
+    sim.compute();
+    worst = std::max(worst, sim.energies().balance_error);
+    deepest = std::max(deepest, 50 - sim.nodes().x[sim.rigid_body_node(0)].x());
+    sim.advance();
+  }
+  // 2500 J: the honeycomb takes 0.1 MPa x 100 x 100 mm = 1 kN over 60 mm, 60 J; the skin the
+  // rest at 100 kN: 24 mm more. The box's front face stops 60 + 24.4 mm behind the face.
+  std::printf(
+      "measured: body into the backing: deepest %.2f mm, backing impulse %.2f N s, "
+      "balance %.2e\n",
+      deepest, sim.walls()[0].impulse, worst);
+  EXPECT_GT(sim.walls()[0].impulse, 100);
+  EXPECT_LT(deepest, 60 + 30);
+  EXPECT_LT(worst, 0.01);
 }
 
 TEST(Barrier, OffsetImpactLoadsOnlyTheCoveredFace) {
@@ -264,16 +328,6 @@ TEST(Barrier, BumperLayerCrushesAfterTheBlock) {
   EXPECT_NEAR(0.5 * 10 * r.final_velocity * r.final_velocity, 27.5, 0.01 * 27.5);
   EXPECT_LT(r.worst, 0.01);
 }
-
-// A 200 mm tube of 40 x 30 x 1.5 mm steel along x in four beams, its front end at the origin and
-// 5 kg at its back.
-const std::string kTubeAlongX =
-    "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
-    "sections: {tube: {shape: rectangle, width: 40, height: 30, thickness: 1.5, material: "
-    "steel}}\n"
-    "nodes: {1: [0, 0, 0], 2: [200, 0, 0]}\n"
-    "members: [{id: 1, nodes: [1, 2], type: beam, section: tube, elements: 4}]\n"
-    "elements: [{type: mass, node: 2, mass: 5 kg}]\n";
 
 TEST(Barrier, TubeEndOnMeetsItWithItsOutline) {
   // A 40 x 30 x 1.5 mm tube along x strikes end-on: its footprint is the outline, the walls with

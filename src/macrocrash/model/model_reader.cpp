@@ -864,11 +864,13 @@ class ModelReader {
       }
       if (const YAML::Node bk = b["backing"]) {
         const std::string bkey = key + ".backing";
-        if (bk.IsScalar()) {
-          const std::string& word = bk.Scalar();
+        if (!bk.IsMap()) {
+          const std::string word = bk.IsScalar() ? bk.Scalar() : std::string();
           if (word != "true" && word != "false" && word != "yes" && word != "no")
-            in_.fail(bk, bkey, "is true, false or {width, height, friction}, got " + word);
-          br.backing.on = in_.boolean(bk, bkey);
+            in_.fail(bk, bkey,
+                     "is true, false or {width, height, friction}, got " +
+                         (word.empty() ? std::string("nothing") : word));
+          br.backing.on = word == "true" || word == "yes";
         } else {
           in_.expect_map(bk, bkey, {"width", "height", "friction"});
           for (const auto& [k, size, face] :

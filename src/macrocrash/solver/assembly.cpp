@@ -723,10 +723,16 @@ void Simulation::assemble(const model::Model& m) {
   // backing's) at the back of its main block, meeting what the barrier meets by its sections'
   // faces (docs/derivations.md §15.5).
   std::vector<model::Wall> walls = m.walls;
+  std::vector<std::string> backing_of(walls.size());  // the barrier whose backing it is
   for (const model::Barrier& b : m.barriers) {
     if (!b.backing.on) continue;
     model::Wall w;
     w.name = b.name + "_backing";
+    for (const model::Wall& user : m.walls)
+      if (user.name == w.name)
+        throw error_at(b.source, fmt::format("the backing of barrier '{}' is reported as wall "
+                                             "'{}', which is taken by a wall: rename one of them",
+                                             b.name, w.name));
     w.point = b.point - b.block.depth * b.normal;
     w.normal = b.normal;
     w.up = b.up;
@@ -737,11 +743,15 @@ void Simulation::assemble(const model::Model& m) {
     w.section_faces = true;
     w.source = b.source;
     walls.push_back(std::move(w));
+    backing_of.push_back(b.name);
   }
   if (walls.size() > 16)
     throw error_at(walls[16].source, "at most 16 walls (with the barriers' backings)");
-  for (const auto& w : walls) {
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const model::Wall& w = walls[k];
+    const std::string& barrier_name = backing_of[k];
     Wall wall{w, std::vector<char>(n, w.nodes.empty() ? 1 : 0), std::vector<double>(n, 0.0)};
+    wall.backing = !barrier_name.empty();
     for (int id : w.nodes) wall.applies[index(id)] = 1;
     // A node's reach is the farthest any of its sections stands out along -normal: the outline's
     // lowest point in the element's frame, moved by the offset from the node to the section.
@@ -779,14 +789,24 @@ void Simulation::assemble(const model::Model& m) {
         if (constrained >> d & 1) n_free[d] = 0;
       // No free direction can take the node off the wall: fine for a fixed node and a wall
       // that stays put (it never comes closer), a contradiction otherwise.
-      if (n_free.squaredNorm() < 1e-12 && (prescribed || w.velocity.dot(w.normal) != 0))
+      if (n_free.squaredNorm() < 1e-12 && (prescribed || w.velocity.dot(w.normal) != 0)) {
+        // A barrier's backing leaves such a node to its prescribed motion (the barrier still
+        // meets it); a wall the model gives must not.
+        if (wall.backing) {
+          wall.applies[i] = 0;
+          continue;
+        }
         throw error_at(w.source,
                        fmt::format("node {} cannot move along the normal of {} (its "
                                    "translations are fixed or prescribed) but the wall or the "
                                    "node moves: leave the node out of the wall's nodes",
                                    node_ids_[i], wall_name));
+      }
     }
-    const std::string pushing_wall = fmt::format("wall '{}'", w.name);
+    const std::string pushing_wall =
+        wall.backing ? fmt::format("the backing of barrier '{}' (`backing: false` leaves it out)",
+                                   barrier_name)
+                     : fmt::format("wall '{}'", w.name);
     for (std::size_t i = 0; i < n; ++i)
       if (wall.applies[i]) note(pushed_by[i], pushing_wall);
     walls_.push_back(std::move(wall));

@@ -24,6 +24,15 @@ using Point2 = std::array<double, 2>;
 
 namespace {
 
+// The least positive principal inertia (0 if none): a body free to turn about some axes only
+// is turned about those by the barrier's moments.
+double least_positive(const Vec3& J) {
+  double least = 0;
+  for (int d = 0; d < 3; ++d)
+    if (J[d] > 0 && (least == 0 || J[d] < least)) least = J[d];
+  return least;
+}
+
 double cross(const Point2& o, const Point2& a, const Point2& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
@@ -257,7 +266,8 @@ void CrushableBarrier::add_node(std::size_t node, const FootprintSource& source,
   c.x_last = nodes.x[node];
   c.R_last = nodes.R[node];
   follow_rotation(c, R0, -std::numeric_limits<double>::infinity());
-  if (!(c.area > 0)) return;
+  // A shadow without area now (a flat outline exactly end-on) may gain one as it turns.
+  if (!(c.area > 0) && c.solids.empty()) return;
   c.marked_area = c.area;
   c.last_depth = face_coordinates(nodes.x[node])[2] + c.reach;
   nodes_.push_back(std::move(c));
@@ -275,9 +285,10 @@ void CrushableBarrier::follow_rotation(Candidate& c, const Mat3& R, double behin
   // kLeadSmoothing, so that an end-on section turning from square is pressed at a lead that
   // moves continuously from its middle to its leading corner (over more steps than one: a
   // kink there, pressing one corner or the other, broke the energy balance). The reach is the
-  // soft maximum, shifted to be the largest at t = 0 (and then within kLeadSmoothing times the
-  // log of the number of points leading at t = 0 of it); the lead its gradient, the points'
-  // centroid weighted by exp(out / kLeadSmoothing), so that the lead's motion is the reach's.
+  // soft maximum, shifted to be the largest outstand at t = 0 (and then within kLeadSmoothing
+  // ln(N / W0) of it, N the points, W0 their weight at t = 0); the lead its gradient, the
+  // points' centroid weighted by exp(out / kLeadSmoothing), so that the lead's motion is the
+  // reach's.
   constexpr double kLeadSmoothing = 0.05;  // mm
   const Vec3 n_local = R.transpose() * spec_.normal;
   double top = -std::numeric_limits<double>::infinity();
@@ -360,7 +371,9 @@ void CrushableBarrier::hand_over(std::size_t begin, double& area, double& energy
   // another, deeper now, takes that over, loaded as it is. Without this, two footprints whose
   // depths cross back and forth (a body's box and a rail's end deep in the block) each charged
   // the elastic energy under the cell afresh at every change of hands, 27 J a cell, and the
-  // structure could not pay it (unbooked ploughing).
+  // structure could not pay it (unbooked ploughing). Within a cell the pool does not know where
+  // the area given up lies: a footprint entering fresh area while another leaves elsewhere in
+  // the same cell takes the leaver's stored energy for it (at most a cell's worth).
   const std::size_t cell = by_cell_[begin].cell;
   const bool bumpered = bumpered_[cell];
   double compliance = layers_[1].compliance;
@@ -404,9 +417,10 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
     if (behind + c.radius + front > 0) follow_rotation(c, nodes.R[c.node], behind);
     depth[k] = behind + c.reach;
     if (depth[k] + front <= 0) continue;
-    // A node past the block's back has gone by beside the block (the backing stops what comes
-    // through it): its shadow over the face's edge cells is not over honeycomb any more.
-    if (behind > spec_.block.depth + 1.0) continue;
+    // A node past the block's back (and its leading point, for sections that trail it) has
+    // gone by beside the block (the backing stops what comes through it): its shadow over the
+    // face's edge cells is not over honeycomb any more.
+    if (std::min(behind, depth[k]) > spec_.block.depth + 1.0) continue;
     for (const FacePolygon& poly : c.footprint) {
       shifted = poly;
       double a0 = std::numeric_limits<double>::infinity(), a1 = -a0, b0 = a0, b1 = -a0;
@@ -589,7 +603,7 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
       const Vec3& v = nodes.v[c.node];
       const Vec3 vt = v - v.dot(spec_.normal) * spec_.normal;
       const Vec3 w = nodes.R[c.node] * nodes.w[c.node];
-      const double inertia = nodes.inertia[c.node].minCoeff();
+      const double inertia = least_positive(nodes.inertia[c.node]);
       const double r2 = inertia > 0 ? c.radius * c.radius : 0.0;
       const double s2 = vt.squaredNorm(), t2 = r2 * w.squaredNorm();
       if ((s2 + t2) * dta > 1e-12) {
@@ -734,7 +748,7 @@ double Simulation::barrier_frequency() const {
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     if (stiffness[i] > 0 && contact_mass_[i] > 0)
       w2 = std::max(w2, stiffness[i] / contact_mass_[i]);
-    if (const double inertia = nodes_.inertia[i].minCoeff(); turning[i] > 0 && inertia > 0)
+    if (const double inertia = least_positive(nodes_.inertia[i]); turning[i] > 0 && inertia > 0)
       w2 = std::max(w2, turning[i] / inertia);
   }
   return std::sqrt(w2);

@@ -66,7 +66,8 @@ void Simulation::assemble_body_contacts(const model::Model& m) {
     // A wall that lists its nodes meets the bodies that have one of them (a barrier's backing
     // block behind the struck side only).
     for (const Wall& w : walls_) {
-      bool meets = w.spec.nodes.empty();
+      // A barrier's backing meets every body with a skin, as the barrier does (§15.5).
+      bool meets = w.spec.nodes.empty() || w.backing;
       for (std::size_t node : rigid_[r].slaves) meets = meets || w.applies[node];
       skin.meets_wall.push_back(meets);
     }

@@ -156,6 +156,7 @@ class Simulation {
     // Per node: how far its sections stand out from it towards the wall at t = 0 (mm), so that
     // the wall meets the member's face, not its centre line (docs/model-file.md `walls`).
     std::vector<double> reach;
+    bool backing = false;  // a barrier's backing (docs/derivations.md §15.5)
     // A finite wall meets a point only in front of its rectangle (at time t); an infinite one
     // every point.
     bool covers(const Vec3& x, double t) const {
