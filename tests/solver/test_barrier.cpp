@@ -355,30 +355,38 @@ TEST(Barrier, TurnedMemberPressesWithItsTurnedShadowAtItsLeadingCorner) {
   // A member end-on to the face (outline 40 mm across, 60 mm high, its middle 100 mm back from
   // the node), its node turned by 20 degrees about the face's up axis after it was added. Its
   // shadow is then 40 cos 20 + 100 sin 20 = 71.79 mm across (the section turned, plus the side
-  // of its half-length) by 60 mm: 4307.5 mm^2 at the 1 MPa plateau, 4.3075 kN. Its leading
-  // corners (y = +20 mm) stand 20 sin 20 = 6.84 mm out towards the face: the force acts there,
-  // a moment of -4.3075 kN * 20 cos 20 mm = -80.95 kN mm about up, turning the member back.
-  // Unturned it presses with its outline's 2.4 kN at its middle, without a moment.
-  model::Barrier spec;
-  spec.name = "block";
-  spec.normal = Vec3::UnitX();
-  spec.up = Vec3::UnitZ();
-  spec.block.width = spec.block.height = 1000;
-  spec.block.depth = 500;
-  spec.block.plateau_stress = 0.001;  // GPa
-  spec.block.modulus = 1;             // elastic to 0.5 mm of its compression
-  spec.block.densification_strain = 0.8;
-  spec.cell_size = 10;
+  // of its half-length) by 60 mm: 4307.4 mm^2 at the 1 MPa plateau, 4.30738 kN. Its leading
+  // corners (y = +20 mm) stand a = 20 sin 20 = 6.84 mm out towards the face, the trailing ones
+  // a behind. The force acts at the soft maximum's lead, over the block's elastic compression at
+  // its plateau eps (plateau x depth / modulus): the corners weigh exp(+-a / eps), so the lead
+  // stands 20 cos 20 tanh(a / eps) across, a moment of -4.30738 kN times that about up, turning
+  // the member back. A stiff block (eps = 0.5 mm) presses at the corner: -80.95 kN mm; a soft
+  // one (eps = 5 mm) spreads the pressure: tanh(1.368) = 0.8782, -71.09 kN mm. Unturned, the
+  // member presses with its outline's 2.4 kN at its middle, without a moment.
   const double theta = 20 * std::numbers::pi / 180;
-  for (const bool turned : {false, true}) {
+  struct Case {
+    bool turned;
+    double modulus, x;  // GPa; the node's position along the normal, mm
+  };
+  // Each on the plateau: the node far enough in that the reach (the soft maximum, less for the
+  // soft block: 6.84 + 5 ln(2.13 / 4) = 3.69 mm) presses past the elastic compression.
+  for (const Case k : {Case{false, 1.0, -2.0}, Case{true, 1.0, 1.0}, Case{true, 0.1, -5.0}}) {
+    model::Barrier spec;
+    spec.name = "block";
+    spec.normal = Vec3::UnitX();
+    spec.up = Vec3::UnitZ();
+    spec.block.width = spec.block.height = 1000;
+    spec.block.depth = 500;
+    spec.block.plateau_stress = 0.001;  // GPa
+    spec.block.modulus = k.modulus;
+    spec.block.densification_strain = 0.8;
+    spec.cell_size = 10;
     solver::CrushableBarrier barrier(spec);
     solver::NodeStore nodes;
     nodes.resize(1);
     nodes.mass[0] = 1;
     nodes.inertia[0] = Vec3::Constant(100);
-    // 1 mm in front of the face: the turned corners reach 5.8 mm into the block; unturned, the
-    // node is pushed 2 mm in.
-    nodes.x[0] = nodes.x0[0] = Vec3(turned ? 1.0 : -2.0, 0, 0);
+    nodes.x[0] = nodes.x0[0] = Vec3(k.x, 0, 0);
     solver::FootprintSource source;
     std::vector<Vec3> solid;
     for (const double y : {-20.0, 20.0})
@@ -389,18 +397,22 @@ TEST(Barrier, TurnedMemberPressesWithItsTurnedShadowAtItsLeadingCorner) {
       }
     source.solids.push_back(solid);
     barrier.add_node(0, source, nodes);
-    if (turned) nodes.R[0] = Eigen::AngleAxisd(theta, Vec3::UnitZ()).toRotationMatrix();
+    if (k.turned) nodes.R[0] = Eigen::AngleAxisd(theta, Vec3::UnitZ()).toRotationMatrix();
     nodes.f[0].setZero();
     nodes.m[0].setZero();
     barrier.apply(nodes, nodes.mass, 0, 1e-3);
-    const double area = turned ? 60 * (40 * std::cos(theta) + 100 * std::sin(theta)) : 2400.0;
-    std::printf("measured: %s member: force %.5f kN (hand %.5f), moment about up %.3f kN mm\n",
-                turned ? "turned" : "unturned", barrier.record().force, area * 0.001,
-                nodes.m[0].z());
+    const double area = k.turned ? 60 * (40 * std::cos(theta) + 100 * std::sin(theta)) : 2400.0;
+    const double eps = 0.001 * 500 / k.modulus;
+    const double lever =
+        k.turned ? 20 * std::cos(theta) * std::tanh(20 * std::sin(theta) / eps) : 0;
+    std::printf(
+        "measured: %s member, eps %.1f mm: force %.5f kN (hand %.5f), moment about up %.3f "
+        "kN mm (hand %.3f)\n",
+        k.turned ? "turned" : "unturned", eps, barrier.record().force, area * 0.001, nodes.m[0].z(),
+        -area * 0.001 * lever);
     EXPECT_NEAR(barrier.record().force, area * 0.001, 1e-9);
     EXPECT_NEAR(nodes.f[0].x(), area * 0.001, 1e-9);
-    const double moment = turned ? -area * 0.001 * 20 * std::cos(theta) : 0.0;
-    EXPECT_NEAR(nodes.m[0].z(), moment, 1e-6);
+    EXPECT_NEAR(nodes.m[0].z(), -area * 0.001 * lever, 1e-6);
     EXPECT_NEAR(nodes.m[0].y(), 0, 1e-9);
   }
 }

@@ -154,6 +154,8 @@ double crush_column(const CrushLayer* layers, int count, double* sets, double co
 CrushableBarrier::CrushableBarrier(const model::Barrier& spec) : spec_(spec) {
   across_ = spec.up.cross(spec.normal).normalized();
   layers_[1] = CrushLayer::of(spec.block);
+  // The block's elastic compression at its plateau (docs/derivations.md §15.3).
+  lead_smoothing_ = std::max(0.05, layers_[1].plateau * layers_[1].compliance);
   if (spec.bumper) layers_[0] = CrushLayer::of(*spec.bumper);
   const model::BarrierLayer& b = spec.block;
   nu_ = std::max(1, int(std::ceil(b.width / spec.cell_size - 1e-9)));
@@ -282,14 +284,17 @@ constexpr double kFootprintTurn = 1e-5;
 
 void CrushableBarrier::follow_rotation(Candidate& c, const Mat3& R, double behind) {
   // The leading point: a soft maximum of how far the points stand out towards the face, over
-  // kLeadSmoothing, so that an end-on section turning from square is pressed at a lead that
-  // moves continuously from its middle to its leading corner (over more steps than one: a
-  // kink there, pressing one corner or the other, broke the energy balance). The reach is the
-  // soft maximum, shifted to be the largest outstand at t = 0 (and then within kLeadSmoothing
-  // ln(N / W0) of it, N the points, W0 their weight at t = 0); the lead its gradient, the
-  // points' centroid weighted by exp(out / kLeadSmoothing), so that the lead's motion is the
-  // reach's.
-  constexpr double kLeadSmoothing = 0.05;  // mm
+  // the block's elastic compression at its plateau (lead_smoothing_): a section turned by less
+  // than that across its width still presses the honeycomb nearly evenly, the pressure
+  // following the elastic compression's spread, and one turned by more presses mainly at its
+  // leading corner. The lead moves continuously from the middle to the corner (a kink there,
+  // pressing one corner or the other, broke the energy balance, and a scale much below the
+  // elastic compression gave the node a turning stiffness far above the honeycomb's). The reach
+  // is the soft maximum, shifted to be the largest outstand at t = 0 (and then within
+  // lead_smoothing_ ln(N / W0) of it, N the points, W0 their weight at t = 0); the lead its
+  // gradient, the points' centroid weighted by exp(out / lead_smoothing_), so that the lead's
+  // motion is the reach's.
+  const double kLeadSmoothing = lead_smoothing_;  // mm
   const Vec3 n_local = R.transpose() * spec_.normal;
   double top = -std::numeric_limits<double>::infinity();
   for (const Vec3& p : c.reach_points) top = std::max(top, -p.dot(n_local));

@@ -141,6 +141,7 @@ class CrushableBarrier {
   model::Barrier spec_;
   Vec3 across_;
   std::array<CrushLayer, 2> layers_;  // bumper (if any), block
+  double lead_smoothing_ = 0.05;      // mm: the scale of the leading point's soft maximum
   int nu_ = 0, nv_ = 0;
   double du_ = 0, dv_ = 0, cell_area_ = 0;
   std::vector<Candidate> nodes_;
