@@ -6,7 +6,7 @@
 # frontal: the pulse within what mid-size sedans show in the 56 km/h full-width test (dynamic
 # crush 550-750 mm, 60-90 ms to zero velocity, CFC 60 peak 30-50 g; a sanity range, not a
 # validation), left and right alike within 1 %. Offset: the struck (right) side's rail takes
-# at least five times what the other one does ("mainly", issue 12 §5: 16.0 times today; the
+# at least five times what the other one does ("mainly", issue 12 §5: 14.4 times today; the
 # ratio moved from 14.5 to 10.5 with the step changes of session 10, and between 7.9 and 10.1 with
 # the global step estimate of session 11: how the struck side's load splits between its members moves with
 # the step, the c.g. figures do not). Angled: the left side, which strikes first, takes more, a
