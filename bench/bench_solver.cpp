@@ -171,4 +171,11 @@ void BM_FrontalCrash(benchmark::State& state) {
 }
 BENCHMARK(BM_FrontalCrash)->Unit(benchmark::kMillisecond);
 
+// The same car, 40 % offset into the deformable barrier at 64 km/h for 150 ms: the barrier's
+// turning footprints, cells and ploughing (docs/derivations.md §15).
+void BM_OffsetCrash(benchmark::State& state) {
+  run_example(state, "frontal-crash/offset-40.yaml");
+}
+BENCHMARK(BM_OffsetCrash)->Unit(benchmark::kMillisecond);
+
 }  // namespace
