@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -294,37 +293,30 @@ void CrushableBarrier::follow_rotation(Candidate& c, const Mat3& R, double behin
   // lead_smoothing_ ln(N / W0) of it, N the points, W0 their weight at t = 0); the lead its
   // gradient, the points' centroid weighted by exp(out / lead_smoothing_), so that the lead's
   // motion is the reach's.
-  const double kLeadSmoothing = lead_smoothing_;  // mm
+  const double eps = lead_smoothing_;  // mm
   const Vec3 n_local = R.transpose() * spec_.normal;
   double top = -std::numeric_limits<double>::infinity();
   for (const Vec3& p : c.reach_points) top = std::max(top, -p.dot(n_local));
   for (const auto& [centre, r] : c.spheres) top = std::max(top, -centre.dot(n_local) + r);
-  double reach = 0, weights = 0;
-  Vec3 lead = Vec3::Zero();
-  int leading = 0;
-  auto offer = [&](const Vec3& p_local) {
-    const double below = -p_local.dot(n_local) - top;
-    if (below < -40 * kLeadSmoothing) return;  // a weight below 4e-18
-    const double w = std::exp(below / kLeadSmoothing);
-    weights += w;
-    lead += w * p_local;
-    ++leading;
-  };
-  for (const Vec3& p : c.reach_points) offer(p);
-  for (const auto& [centre, r] : c.spheres) offer(centre - r * n_local);
-  if (leading == 0) {  // only given rectangles: they press at the node
-    reach = 0;
-    weights = 1;
-    leading = 1;
-  } else {
+  c.reach = 0;  // only given rectangles: they press at the node
+  c.lead.setZero();
+  if (std::isfinite(top)) {
+    double weights = 0;
+    Vec3 lead = Vec3::Zero();
+    auto offer = [&](const Vec3& p_local) {
+      const double below = -p_local.dot(n_local) - top;
+      if (below < -40 * eps) return;  // a weight below 4e-18
+      const double w = std::exp(below / eps);
+      weights += w;
+      lead += w * p_local;
+    };
+    for (const Vec3& p : c.reach_points) offer(p);
+    for (const auto& [centre, r] : c.spheres) offer(centre - r * n_local);
     if (!(c.lead_weight > 0)) c.lead_weight = weights;  // t = 0
-    reach = top + kLeadSmoothing * std::log(weights / c.lead_weight);
+    c.reach = top + eps * std::log(weights / c.lead_weight);
+    c.lead = R * (lead / weights);
   }
-  lead /= weights;
-  c.reach = reach;
-  c.lead = R * lead;
-  const double front = spec_.bumper ? spec_.bumper->depth : 0.0;
-  const bool pressing = behind + reach + front > 0;
+  const bool pressing = behind + c.reach > 0;
   // The polygons: refreshed once the node has turned by kFootprintTurn since they were taken,
   // while it presses (the fresh area a turn sweeps is then paid by that step's motion); a node
   // not pressing takes them when it next presses.
@@ -371,8 +363,8 @@ double CrushableBarrier::stiffness(std::size_t k) const {
 }
 
 void CrushableBarrier::hand_over(std::size_t begin, double& area, double& energy) const {
-  // The fractions of the cell its contributions press this step (as apply() shares them out,
-  // deepest first), and what each column pressing it at the last step gives up of its area:
+  // What each column pressing the cell at the last step gives up of its area this step (its
+  // contribution's share, deepest first):
   // another, deeper now, takes that over, loaded as it is. Without this, two footprints whose
   // depths cross back and forth (a body's box and a rail's end deep in the block) each charged
   // the elastic energy under the cell afresh at every change of hands, 27 J a cell, and the
@@ -386,13 +378,9 @@ void CrushableBarrier::hand_over(std::size_t begin, double& area, double& energy
   area = energy = 0;
   for (const Column& c : columns_[cell]) {
     if (!(c.pressed > 0)) continue;
-    double used = 0, now = 0;
-    for (std::size_t e = begin; e < by_cell_.size() && by_cell_[e].cell == cell; ++e) {
-      const double f = std::min(by_cell_[e].fraction, 1 - used);
-      if (f <= 1e-12) continue;
-      used += f;
-      if (by_cell_[e].candidate == std::size_t(c.candidate)) now = f;
-    }
+    double now = 0;
+    for (std::size_t e = begin; e < by_cell_.size() && by_cell_[e].cell == cell; ++e)
+      if (by_cell_[e].candidate == std::size_t(c.candidate)) now = by_cell_[e].share;
     if (const double gone = c.pressed - now; gone > 0) {
       area += gone;
       energy += gone * 0.5 * compliance * c.stress * c.stress;
@@ -419,7 +407,7 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
     node_force_[k] = 0;
     swept_[k] = 0;
     // Far from the face (by more than the footprint's radius) its turning does not matter yet.
-    if (behind + c.radius + front > 0) follow_rotation(c, nodes.R[c.node], behind);
+    if (behind + c.radius + front > 0) follow_rotation(c, nodes.R[c.node], behind + front);
     depth[k] = behind + c.reach;
     if (depth[k] + front <= 0) continue;
     // A node past the block's back (and its leading point, for sections that trail it) has
@@ -486,22 +474,24 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
           best = e;
       std::swap(by_cell_[r], by_cell_[best]);
     }
+    double used = 0;
+    for (std::size_t r = begin; r < end; ++r) {
+      const double f = std::min(by_cell_[r].fraction, 1 - used);
+      by_cell_[r].share = f > 1e-12 ? f : 0.0;
+      used += by_cell_[r].share;
+    }
     begin = end;
   }
   // The columns (§15.3): a column's energy is its crushed fraction times the plastic work to its
   // sets, plus the pressed fraction's elastic energy. What of its change the node's normal work
   // does not explain is its footprint moving across the face onto fresh area: the node pays it
   // through a ploughing force against its motion across the face.
-  double used = 0, handed_area = 0, handed_energy = 0;
+  double handed_area = 0, handed_energy = 0;
   for (std::size_t e = 0; e < by_cell_.size(); ++e) {
     const Contribution& q = by_cell_[e];
-    if (e == 0 || by_cell_[e - 1].cell != q.cell) {
-      used = 0;
-      hand_over(e, handed_area, handed_energy);
-    }
-    const double f = std::min(q.fraction, 1 - used);
-    if (f <= 1e-12) continue;
-    used += f;
+    if (e == 0 || by_cell_[e - 1].cell != q.cell) hand_over(e, handed_area, handed_energy);
+    const double f = q.share;
+    if (f <= 0) continue;
     const auto k = q.candidate;
     std::vector<Column>& cols = columns_[q.cell];
     auto col = std::find_if(cols.begin(), cols.end(),

@@ -131,7 +131,7 @@ class CrushableBarrier {
   void hand_over(std::size_t begin, double& area, double& energy) const;
   // Refreshes the reach and leading point of a candidate at its node's rotation R, and its
   // footprint polygons once the node has turned far enough from where they were taken while it
-  // presses (`behind`: its node's depth behind the face).
+  // presses (`behind`: its node's depth behind the pressed face, the bumper's where it has one).
   void follow_rotation(Candidate& c, const Mat3& R, double behind);
   // Cell range [lo, hi] along one face axis that overlaps [a, b].
   std::array<int, 2> cell_range(double a, double b, int axis) const;
@@ -161,6 +161,7 @@ class CrushableBarrier {
   struct Contribution {
     std::size_t cell, candidate;
     double fraction, compression;
+    double share = 0;  // the fraction of the cell it presses, the deeper ones served first
   };
   std::vector<Contribution> contributions_, by_cell_;
   std::vector<long> stamp_;
