@@ -47,7 +47,24 @@ model "$WALL" ", crash_body: sled" >"$WORK/sled.yaml"
 model "$WALL" "" >"$WORK/cg.yaml"
 model "" "" >"$WORK/free.yaml"
 
-for case in sled cg free; do
+# A sled that starts with its front on the wall (a run that starts in contact): the wall
+# stops it within the first step, an impulse m v0 = 1000 N s at t = 0. The pulse starts from
+# v0 = 10 m/s (not from halfway through that impulse), and the deceleration carries all of it
+# (sum a dt = v0 exactly). The phaseless CFC 60 filter spreads the first interval's impulse
+# symmetrically in time, so of its area at least half (the part after the interval's middle)
+# stays within the record: between 500 and 1000 N s (it was 0 when row 0 already held it).
+cat >"$WORK/onwall.yaml" <<'YAML'
+title: a sled that starts on the wall
+nodes: {1: [0, 0, 0], 2: [500, 0, 0]}
+rigid_bodies:
+  - {name: sled, nodes: [1, 2], mass: 100 kg, inertia: [1000, 1000, 1000]}
+initial_velocity: [{nodes: [1, 2], velocity: [-10 m/s, 0, 0]}]
+walls: [{name: wall, point: [0, 0, 0], normal: [1, 0, 0]}]
+control: {end_time: 5 ms, max_dt: 0.01}
+output: {history_interval: 0.1 ms, crash_body: sled}
+YAML
+
+for case in sled cg free onwall; do
   run_in "$WORK" run "$case.yaml" -o "out-$case" --quiet
   if [ "$rc" -ne 0 ]; then fail "run ($case)" "rc $rc: $(snippet "$err")"; continue; fi
   relay "check ($case)" /usr/bin/env python3 - "$WORK/out-$case" "$case" <<'PY'
@@ -62,6 +79,19 @@ def check(name, good, why):
 def near(name, got, want, tol):
     check(f"{case} {name}", got is not None and abs(got - want) <= tol,
           f"{got} vs {want} (tolerance {tol})")
+if case == "onwall":
+    c = s["crash"]
+    near("initial velocity", c["initial_velocity_m_per_s"], 10.0, 1e-9)
+    near("history velocity at 0 ms", float(rows[0]["crash_velocity_m_per_s"]), 10.0, 1e-9)
+    t = [float(r["time_ms"]) for r in rows]
+    area = lambda col: sum(float(rows[i][col]) * (t[i] - t[i - 1]) for i in range(1, len(rows)))
+    near("wall impulse", s["walls"]["wall"]["impulse_N_s"], 1000.0, 1e-6)
+    near("deceleration's area (m/s)", area("crash_deceleration_g") * 9.80665e-3, 10.0, 1e-6)
+    f = area("wall_wall_force_cfc60_kN")
+    check("onwall filtered wall force keeps at least half the t = 0 impulse", 500 <= f <= 1000, f"{f} N s")
+    g = area("crash_deceleration_cfc60_g") * 9.80665e-3
+    check("onwall filtered deceleration keeps at least half of v0", 5 <= g <= 10, f"{g} m/s")
+    sys.exit(0)
 if case == "free":
     check("no crash block without walls", "crash" not in s, f"crash: {s.get('crash')}")
     check("no crash columns without walls", not any(c in rows[0] for c in cols), str(list(rows[0])))

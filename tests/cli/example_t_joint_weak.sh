@@ -11,7 +11,8 @@
 # a post half as wide (30 across x 60 along the tube, beta = 0.5) pushed along x: the face
 # yields (yield lines, EN 1993-1-8 Table 7.14) and holds M_ip = sigma t0^2 h1 (1/(2 eta) +
 # 2/sqrt(1 - beta) + eta/(1 - beta)) = 0.25 x 1.5^2 x 60 x (0.5 + 2.8284 + 2) = 179.83 kN mm to
-# the end of the push, within 3 %.
+# the end of the push, within 3 %. Last, the post pulled off the face: the side walls bear the
+# collapse load in tension without folding (no dent), 1.76 kJ over 35 mm within 1 %.
 # usage: example_t_joint_weak.sh MACROCRASH_BINARY EXAMPLES_DIR
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -24,6 +25,10 @@ sed -e 's/^  tube: \(.*\)$/  tube: \1\n  post: {shape: rectangle, width: 30 mm, 
   -e 's/nodes: \[13, 4\], type: superbeam, section: tube/nodes: [13, 4], type: superbeam, section: post/' \
   "$WORK/in_plane.yaml" >"$WORK/narrow.yaml"
 if "$1" run "$WORK/narrow.yaml" -o "$WORK/narrow" --quiet; then ok run_narrow; else fail run_narrow "exit $?"; fi
+sed -e 's/velocity: \[0.7071 m\/s, 0.7071 m\/s, ~\]/velocity: [0, 0, 1 m\/s]/' -e 's/end_time: 155 ms/end_time: 40 ms/' \
+  -e 's/^fixed: \[{nodes: \[1, 2\], dofs: all}\]/fixed: [{nodes: [1, 2, 3], dofs: all}]/' \
+  "$2/t-joint/weak.yaml" >"$WORK/pulled.yaml"
+if "$1" run "$WORK/pulled.yaml" -o "$WORK/pulled" --quiet; then ok run_pulled; else fail run_pulled "exit $?"; fi
 check=$(python3 - "$WORK" <<'PY'
 import csv, json, math, sys
 w = sys.argv[1]
@@ -75,6 +80,16 @@ M_face = 0.25 * 1.5**2 * 60 * (0.5 + 2 / math.sqrt(0.5) + 2)
 end = math.hypot(float(rows[-1]["element3_My1_kN_mm"]), float(rows[-1]["element3_Mz1_kN_mm"]))
 if abs(end / M_face - 1) > 0.03:
     p.append(f"narrow post holds {end:.1f} vs {M_face:.1f} kN mm")
+# The post pulled off the face (the through-member held at the core): the side walls bear 2 x 0.25 x 1.5 x 67.5 = 50.625 kN in tension
+# and fold nothing (no dent), so the core holds that load over the pull's 35 mm (a 10 ms ramp
+# to 1 m/s, then 30 ms), less the post's and the core's elastic stretch at it (0.22 mm):
+# 1760.7 J. Counting the pull as a dent softened it to 8-12 kN (404 J).
+s = json.load(open(w + "/pulled/summary.json"))
+tee = s["joints"]["tee"]
+dent = tee["branches"]["3"]["dent_mm"]
+expected = 50.625 * (35 - 50.625 / 252 - 50.625 / 2520)
+if abs(dent) > 1e-6 or abs(tee["core_energy_J"] / expected - 1) > 0.01:
+    p.append(f"pulled post: dent {dent:.3g} mm, core energy {tee['core_energy_J']:.1f} vs {expected:.1f} J")
 print("; ".join(p) if p else "ok")
 PY
 )

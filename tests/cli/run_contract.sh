@@ -428,6 +428,40 @@ else
   ok min-dt
 fi
 
+# 7b. Without control.min_dt a stable step below 1e-7 ms stops the run the same way (a density
+# of 1e-300 kg/mm^3 stepped at 1.7e-149 ms and never ended).
+# The model of 7 with masses a million times lighter and no min_dt: a step of 4e-11 ms.
+TINY="$WORK/tiny_step.yaml"
+sed -e 's/mass: 1e-6 kg/mass: 1e-12 kg/' -e 's/, min_dt: 1 ms//' "$MINDT" >"$TINY"
+run tiny-step run "$TINY" -o out-tiny-step
+if [ "$rc" -ne 3 ] || [ "$(wc -l <"$WORK/tiny-step.err")" -ne 1 ] ||
+  ! grep -q "^$TINY: .*below the smallest step a run takes (control.min_dt)" "$WORK/tiny-step.err"; then
+  fail tiny-step "exit code $rc, expected 3 with one line naming the smallest step; got: $(snippet "$WORK/tiny-step.err")"
+else
+  ok tiny-step
+fi
+
+# 7c. A value that overflows (1e300 kN on a 1 kg mass: an infinite kinetic energy) stops the run
+# as unstable, exit 3, and no output holds NaN or inf: the history keeps the finite rows only.
+HUGE="$WORK/overflow.yaml"
+model_head "a load that overflows" >"$HUGE" <<'YAML'
+nodes: {1: [0, 0, 0]}
+elements: [{type: mass, node: 1, mass: 1 kg}]
+loads: [{nodes: [1], force: [1e300 kN, 0, 0]}]
+control: {end_time: 1 ms}
+YAML
+run overflow run "$HUGE" -o out-overflow --quiet
+if [ "$rc" -ne 3 ]; then
+  fail overflow "exit code $rc, expected 3; stderr: $(snippet "$WORK/overflow.err")"
+elif grep -qiE "(^|,)-?(nan|inf)(,|$)" "$WORK/out-overflow/history.csv" ||
+  grep -qiE "\b(NaN|Infinity)\b" "$WORK/out-overflow/summary.json"; then
+  fail overflow "NaN or inf in the outputs"
+elif ! grep -q "is not finite" "$WORK/overflow.err"; then
+  fail overflow "message does not say what is not finite: $(snippet "$WORK/overflow.err")"
+else
+  ok overflow
+fi
+
 # 8. A spring whose loading curve (1000 kN/mm) is a million times stiffer than its 'stiffness'
 # (0.001 kN/mm). Either the model is refused (exit 2, one line) or the step honours the curve and
 # the run completes with its energy balanced; a run that blows up and still exits 0 is wrong.

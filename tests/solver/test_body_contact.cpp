@@ -214,5 +214,81 @@ TEST(BodyContact, ALightNodeShortensTheStepOnlyWhenItComesNear) {
   EXPECT_LE(fast.dt(), 0.9 * 2 / std::sqrt(std::pow(2 / (dt_alone / 0.9), 2) + k / m_node));
 }
 
+TEST(BodyContact, ASkinBetweenABodyAndALightNodeStepsOnBothMasses) {
+  // A 1 kg sphere pushed by 1 kN onto a free 1 kg node held by a 1 kN/mm spring: the skin
+  // (10 kN/mm) is a spring between two free masses, omega^2 = k (1/M + r^2/I + 1/m), r the
+  // sphere's 50 mm arm on I = 1e6 kg mm^2: 20.025 /ms^2, with the structure's own frequency
+  // added (Weyl). Stepped on either mass alone (omega^2 = 10), the run gave back 3.5 J more
+  // than the skin took and the body ended behind its start. Statics: the series stiffness
+  // 1 / (1/10 + 1/1) puts the body 1.1 mm in, swinging between 0 and 2.2 mm undamped.
+  auto model = [](bool skin) {
+    return testing::model_from(
+        std::string(
+            "materials: {soft: {E: 0.001 GPa, nu: 0.3, density: 1 kg/m^3, yield: 250 MPa}}\n"
+            "sections: {rod: {shape: solid_circle, diameter: 10, material: soft}}\n"
+            "nodes: {1: [0, 0, 0], 2: [0, 1000, 0], 3: [-55, 0, 0], 4: [100, 0, 0]}\n"
+            "elements:\n"
+            "  - {id: 1, type: beam, nodes: [1, 2], section: rod, plastic: false}\n"
+            "  - {id: 2, type: mass, node: 1, mass: 1 kg, inertia: [1e6, 1e6, 1e6]}\n"
+            "  - {id: 3, type: mass, node: 2, mass: 1 kg, inertia: [1e6, 1e6, 1e6]}\n"
+            "  - {id: 4, type: spring, nodes: [1, 4], direction: [1, 0, 0], stiffness: 1 "
+            "kN/mm}\n"
+            "rigid_bodies:\n"
+            "  - {name: blob, nodes: [3], mass: 1 kg, inertia: [1e6, 1e6, 1e6]") +
+            (skin ? ", contact: {sphere: {centre: [-55, 0, 0], radius: 50}, crush: [[0, 0], "
+                    "[100 mm, 1000 kN]]}"
+                  : "") +
+            "}\n"
+            "fixed: [{nodes: [2, 4], dofs: all}, {nodes: [1], dofs: [y, z, rx, ry, rz]}]\n"
+            "loads: [{nodes: [3], force: [1 kN, 0, 0]}]\n"
+            "control: {end_time: 20 ms}\n",
+        skin ? "skin_pair" : "skin_pair_alone");
+  };
+  const double dt_alone = Simulation(model(false)).dt();
+  Simulation sim(model(true));
+  const double k = 10, omega2 = k * (1.0 / 1 + 50.0 * 50 / 1e6 + 1.0 / 1);
+  double least_wall = 0, deepest = 0, dt_largest = 0;
+  while (sim.time() < 20) {
+    sim.compute();
+    least_wall = std::min(least_wall, sim.energies().wall);
+    deepest = std::max(deepest, sim.nodes().x[sim.rigid_body_node(0)].x() + 55);
+    dt_largest = std::max(dt_largest, sim.dt());
+    sim.advance();
+  }
+  std::printf("measured: dt %.4f ms, least skin energy %.3e J, deepest %.4f mm\n", dt_largest,
+              least_wall, deepest);
+  // (to 1e-4: the body's mass and inertia also hold its node's own share)
+  EXPECT_LE(dt_largest,
+            (1 + 1e-4) * 0.9 * 2 / std::sqrt(std::pow(2 / (dt_alone / 0.9), 2) + omega2));
+  EXPECT_GE(least_wall, -1e-6);  // the skin never gives back more than it took
+  EXPECT_LT(deepest, 2.2 * 1.02);
+  EXPECT_GT(deepest, 2.2 * 0.9);
+}
+
+TEST(BodyContact, ABoxThatWentPastAFiniteWallsEdgeIsBesideItNotOnIt) {
+  // A 100 kg box moving at (-5, -5) m/s starts beside a 200 x 1000 mm wall (its corners at
+  // y = 280-320, the wall's edge at y = 100) and 30 mm in front of its plane: by the time its
+  // corners come in front of the rectangle (t = 36 ms) they are 150 mm behind the plane. It went
+  // round the edge: nothing stops it. Before, the wall grabbed it there (580 N s, 1.2 kJ).
+  const auto m = testing::model_from(
+      "nodes: {1: [30, 300, 0]}\n"
+      "rigid_bodies:\n"
+      "  - {name: engine, nodes: [1], mass: 100 kg, inertia: [1e6, 1e6, 1e6],\n"
+      "     contact: {box: {centre: [30, 300, 0], half_sizes: [20, 20, 20]},\n"
+      "               crush: [[0, 0], [1 mm, 50 kN], [100 mm, 50 kN]]}}\n"
+      "initial_velocity: [{nodes: [1], velocity: [-5 m/s, -5 m/s, 0]}]\n"
+      "walls: [{name: block, point: [0, 0, 0], normal: [1, 0, 0], size: [200, 1000], up: [0, 0, "
+      "1]}]\n"
+      "control: {end_time: 60, max_dt: 0.01}\n",
+      "skin_beside");
+  Simulation sim(m);
+  testing::run_to(sim, 60);
+  const solver::Vec3 v = sim.velocity(sim.rigid_body_node(0));
+  EXPECT_EQ(sim.walls()[0].impulse, 0.0);
+  EXPECT_NEAR(v.x(), -5, 1e-9);
+  EXPECT_NEAR(v.y(), -5, 1e-9);
+  EXPECT_EQ(sim.body_skins()[0].record.peak, 0.0);
+}
+
 }  // namespace
 }  // namespace macrocrash

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "../section/test_sections.hpp"
+#include "macrocrash/elements/joint_core.hpp"
 #include "macrocrash/elements/superbeam.hpp"
 #include "macrocrash/section/analysis.hpp"
 #include "macrocrash/solver/simulation.hpp"
@@ -411,6 +412,44 @@ TEST(CorotationalBeam, StoresTheWorkOfAnEndTurnedFarAboutASkewAxis) {
                   1e-5 * e.internal);
     }
   }
+}
+
+TEST(JointCoreStiffness, TurnsAboutEachAxisWithTheBranchsBendingAboutThatAxis) {
+  // A deformable T joint whose 80 x 40 x 1.5 mm branch (mid-surface) has its 80 mm width along
+  // the 60 x 60 through-member (orientation y: local y along x). The core's elastic rotation
+  // about the through-member (core x) is the branch bending about its local y, the axis of its
+  // width: Iy = 2 x 80 x 1.5 x 20^2 + 2 x 1.5 x 40^3 / 12 = 112,000 mm^4 (plus the walls' own
+  // t^3 terms); about core y the branch's Iz = 2 x 40 x 1.5 x 40^2 + 2 x 1.5 x 80^3 / 12 =
+  // 320,000 mm^4. So k_rx / k_ry = Iy / Iz = 0.35, and the shears go with the rotation about the
+  // other axis: k_ux / k_uy = Iz / Iy. The two had been swapped.
+  const auto m = testing::model_from(
+      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+      "sections:\n"
+      "  tube: {shape: rectangle, width: 60 mm, height: 60 mm, thickness: 1.5 mm, material: "
+      "steel}\n"
+      "  post: {shape: rectangle, width: 80 mm, height: 40 mm, thickness: 1.5 mm, material: "
+      "steel}\n"
+      "nodes: {1: [-300, 0, 0], 2: [300, 0, 0], 3: [0, 0, 0], 4: [0, 0, 330], 13: [0, 0, 30]}\n"
+      "members:\n"
+      "  - {id: 1, nodes: [1, 3], type: superbeam, section: tube, orientation: [0, 0, 1]}\n"
+      "  - {id: 2, nodes: [3, 2], type: superbeam, section: tube, orientation: [0, 0, 1]}\n"
+      "  - {id: 3, nodes: [13, 4], type: superbeam, section: post, orientation: [0, 1, 0]}\n"
+      "joints: [{name: tee, core: 3, legs: [1, 2, 3], model: deformable}]\n"
+      "fixed: [{nodes: [1, 2], dofs: all}]\n"
+      "control: {end_time: 1 ms}\n",
+      "core_axes");
+  const Simulation sim(m);
+  const elements::JointCoreGroup* core = nullptr;
+  for (const auto& g : sim.groups())
+    if (auto* c = dynamic_cast<const elements::JointCoreGroup*>(g.get())) core = c;
+  ASSERT_NE(core, nullptr);
+  ASSERT_EQ(core->size(), 1u);
+  const auto& k = core->props[0].stiffness;  // ux, uy, uz, rx, ry, rz
+  const double Iy = 112000, Iz = 320000;
+  EXPECT_NEAR(k[3] / k[4], Iy / Iz, 0.01 * Iy / Iz);
+  EXPECT_NEAR(k[0] / k[1], Iz / Iy, 0.01 * Iz / Iy);
+  // 10 x 4 E I / L over the branch's 300 mm.
+  EXPECT_NEAR(k[3], 10 * 4 * 210 * Iy / 300, 0.01 * 10 * 4 * 210 * Iy / 300);
 }
 
 }  // namespace

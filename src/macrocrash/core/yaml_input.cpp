@@ -1,6 +1,8 @@
 // Located YAML reading; see yaml_input.hpp.
 #include "macrocrash/core/yaml_input.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -133,8 +135,8 @@ double Reader::positive(const YAML::Node& node, const std::string& key, units::D
   if (!(v > 0)) fail(node, key, "must be positive, got '" + node.Scalar() + "'");
   if (v > upper_bound)
     fail(node, key,
-         "'" + node.Scalar() + "' is implausibly large (above " + std::to_string(upper_bound) +
-             " " + units::internal_unit_name(dim) + ")");
+         fmt::format("'{}' is implausibly large (above {:g} {})", node.Scalar(), upper_bound,
+                     units::internal_unit_name(dim)));
   return v;
 }
 

@@ -225,12 +225,14 @@ void JointCoreGroup::update(const solver::NodeStore& nodes, double dt, std::size
         const auto j = std::size_t(action[std::size_t(k)]);
         const double dp = (trial[j] - q[j]) / p.stiffness[j];
         s.plastic[j] += dp;
-        // How far the walls' loaded edges go in: the push itself, and a rotation's at the
-        // loaded edge (half the bearing length along the through-member, half the face width
-        // across it).
+        // How far the walls' loaded edges go in: the push itself (a pull, dp > 0 along z away
+        // from the face, bears on the walls in tension and folds nothing), and a rotation's at
+        // the loaded edge, one edge pushed whichever way it turns (half the bearing length
+        // along the through-member, half the face width across it).
+        const double pushed_in = j == 2 ? std::max(0.0, -dp) : std::abs(dp);
         const double lever =
             j == 2 ? 1.0 : (j == 4 ? 0.5 * c.bearing_length : 0.5 * p.geometry.face_width);
-        dent_increment += std::abs(dp) * lever;
+        dent_increment += pushed_in * lever;
         s.dissipated += 0.5 * (q[j] + s.force[j]) * dp;
       }
       s.dent += dent_increment;

@@ -2,6 +2,8 @@
 // are the assembly's; everything a single file position can name is checked here.
 #include "macrocrash/model/model_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +21,7 @@ namespace u = macrocrash::units;
 
 constexpr double kMaxCoordinate = 1e7;  // mm
 constexpr double kMaxLength = 1e6;
+constexpr double kFastestVelocity = 1e4;  // m/s (= mm/ms)
 
 class ModelReader {
  public:
@@ -665,7 +668,13 @@ class ModelReader {
       in_.expect_map(v, key, {"nodes", "node", "velocity", "angular"});
       InitialVelocity iv;
       iv.nodes = nodes_of(v, key);
-      if (v["velocity"]) iv.velocity = vec3(v["velocity"], key + ".velocity", u::kVelocity);
+      if (v["velocity"]) {
+        iv.velocity = vec3(v["velocity"], key + ".velocity", u::kVelocity);
+        // mm/ms = m/s; well beyond a crash (or a bullet), and its energy would overflow.
+        if (iv.velocity->norm() > kFastestVelocity)
+          in_.fail(v["velocity"], key + ".velocity",
+                   fmt::format("is implausibly large (above {:g} m/s)", kFastestVelocity));
+      }
       if (v["angular"]) iv.angular = vec3(v["angular"], key + ".angular", u::kAngularVelocity);
       if (!iv.velocity && !iv.angular)
         in_.fail(v, key, "an initial velocity needs a 'velocity' or an 'angular' velocity");

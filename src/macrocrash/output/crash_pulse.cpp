@@ -34,11 +34,15 @@ CrashPulseRecorder::CrashPulseRecorder(const model::Model& m, const solver::Simu
 }
 
 CrashPulseRecorder::Motion CrashPulseRecorder::motion(const solver::Simulation& sim) const {
+  // At t = 0 the velocity before the first kick: an impact at t = 0 (a car that starts on the
+  // wall) is then all in the first interval's deceleration, and the pulse starts from the
+  // model's initial velocity, not from halfway through that impulse (docs/derivations.md §17).
+  const bool start = sim.steps() == 0;
   if (master_ >= 0) {
     const auto n = std::size_t(master_);
-    return {sim.displacement(n), sim.velocity(n)};
+    return {sim.displacement(n), start ? sim.velocity_before_kick(n) : sim.velocity(n)};
   }
-  const solver::Simulation::MassCentre c = sim.mass_centre();
+  const solver::Simulation::MassCentre c = sim.mass_centre(start);
   return {c.displacement, c.velocity};
 }
 

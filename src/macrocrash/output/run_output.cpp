@@ -151,6 +151,17 @@ solver::Energies HistoryRecorder::record(const solver::Simulation& sim) {
     for (const auto* q : {&u, &v, &r})
       for (int d = 0; d < 3; ++d) row.push_back((*q)[d]);
   }
+  // A value that is no longer finite (an overflow: a load of 1e300 kN on a 1 kg mass) stops the
+  // run as unstable before it reaches the outputs, which hold the rows up to the last finite one.
+  for (std::size_t k = 0; k < row.size(); ++k)
+    if (!std::isfinite(row[k])) {
+      wall_impulses_.pop_back();
+      throw solver::UnstableRun{fmt::format(
+          "unstable at t = {:.6g} ms: {} is not finite (an overflow: a load, mass or velocity "
+          "far out of range, or a runaway), fastest {}",
+          sim.time(), k < header_.size() ? header_[k] : std::string("a history value"),
+          sim.fastest_node())};
+    }
   rows_.push_back(std::move(row));
   crash_.record(sim);
   return e;
@@ -169,6 +180,9 @@ std::vector<std::vector<double>> HistoryRecorder::wall_forces_cfc60() const {
   for (std::size_t w = 0; w < wall_names_.size(); ++w) {
     std::vector<double> impulse;  // N s; its rate in N s / ms = kN
     for (const auto& row : wall_impulses_) impulse.push_back(row[w]);
+    // The first row already holds the impulse of t = 0 (a node that starts on a kinematic
+    // wall): from nothing before the run, it falls in the first interval's force.
+    if (!impulse.empty()) impulse.front() = 0;
     std::vector<double> filtered = cfc_filter_rows(t, interval_rates(t, impulse), kCrashTestCfc);
     if (filtered.empty()) return {};
     out.push_back(std::move(filtered));

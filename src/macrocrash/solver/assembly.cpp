@@ -191,8 +191,10 @@ std::unique_ptr<elements::JointCoreGroup> Simulation::joint_cores(
       const material::Material& bm = m.materials[std::size_t(b_sec.material)];
       const double L = frames.at(branch.id).length;
       // Branch's second moments about the core's x and y axes.
-      const double I_about_x = depth_is_width ? b_sec.Iz : b_sec.Iy;
-      const double I_about_y = depth_is_width ? b_sec.Iy : b_sec.Iz;
+      // Iy is about the section's local y: along the through-member (core x) when the branch's
+      // depth is its width.
+      const double I_about_x = depth_is_width ? b_sec.Iy : b_sec.Iz;
+      const double I_about_y = depth_is_width ? b_sec.Iz : b_sec.Iy;
       constexpr double kStiffer = 10;
       p.stiffness = {kStiffer * 12 * bm.E * I_about_y / (L * L * L),
                      kStiffer * 12 * bm.E * I_about_x / (L * L * L),
@@ -961,11 +963,16 @@ double Simulation::choose_step(double margin, std::vector<ElementStep>* per_elem
     dt = *control_.max_dt;
     step_limited_by_ = "control.max_dt";
   }
-  if (control_.min_dt && dt < *control_.min_dt)
-    throw UnstableRun{
-        fmt::format("the stable time step {:.4g} ms is below control.min_dt = "
-                    "{:.4g} ms: the run would be unstable or too long",
-                    dt, *control_.min_dt)};
+  // Without control.min_dt a step below a tenth of a nanosecond (1e10 steps a second) stops
+  // the run too: nothing physical in a crash model steps that finely, and such a run never
+  // ends (a density of 1e-300 kg/mm^3 was accepted and stepped at 1.7e-149 ms).
+  constexpr double kSmallestStep = 1e-7;  // ms
+  if (const double floor = control_.min_dt.value_or(kSmallestStep); dt < floor)
+    throw UnstableRun{fmt::format(
+        "the stable time step {:.4g} ms is below {} = {:.4g} ms: the run would be unstable or "
+        "too long",
+        dt, control_.min_dt ? "control.min_dt" : "the smallest step a run takes (control.min_dt)",
+        floor)};
   return dt;
 }
 
@@ -1370,15 +1377,35 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element, double glo
     const Eigen::Index size = op.rows();
     if (size >= 2) {  // Spectra needs one Lanczos vector more than the modes sought
       // Started from the last highest mode (crushing moves it little) with a fixed pseudo-random
-      // part, so that no mode is left out by symmetry and the run stays repeatable.
-      Eigen::VectorXd start(size);
+      // part, so that no mode is left out by symmetry and the run stays repeatable. That part is
+      // laid out in each element's own axes (its section frame at its first node), element by
+      // element, so that it turns with the model: a model turned or shifted as a whole starts,
+      // and steps, as it does (in global components the estimate, 3 % loose, moved with the
+      // orientation, and the step with it).
+      std::vector<double> noise(6 * n, 0.0);
       std::uint64_t state = 0x9e3779b97f4a7c15ULL;
+      auto uniform = [&state] {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return double(state >> 11) * 0x1.0p-53 - 0.5;
+      };
+      std::size_t next_reduced = 0;
+      for (const auto& g : groups_)
+        for (std::size_t e = 0; e < g->size(); ++e) {
+          const Reduced& r = reduced[next_reduced++];
+          const Interface& ia = g->interfaces[2 * e];
+          const Mat3 axes = nodes_.R[ia.node] * ia.frame;
+          for (const std::size_t o : r.owners)
+            for (int part = 0; part < 2; ++part) {
+              const Vec3 c(uniform(), uniform(), uniform());
+              const Vec3 v = axes * c;
+              for (int d = 0; d < 3; ++d) noise[6 * o + std::size_t(3 * part + d)] += v[d];
+            }
+        }
+      Eigen::VectorXd start(size);
       for (std::size_t i = 0; i < 6 * n; ++i) {
         if (index[i] == kNone) continue;
-        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-        const double noise = double(state >> 11) * 0x1.0p-53 - 0.5;
         const double last = i < last_mode_.size() ? last_mode_[i] : 0.0;
-        start(Eigen::Index(index[i])) = last + 0.05 * noise;
+        start(Eigen::Index(index[i])) = last + 0.05 * noise[i];
       }
       // Relative residual of the Ritz pair. A symmetric matrix has an eigenvalue that close to
       // the Ritz value, and the step is taken on the Ritz value raised by as much: 3 % is one or

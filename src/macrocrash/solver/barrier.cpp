@@ -723,6 +723,20 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
         body.reach_points = corners;
         body.solids.push_back(std::move(corners));
       }
+      // As a node's: a box or sphere already inside the block's volume is refused.
+      double reach = -std::numeric_limits<double>::infinity();
+      for (const Vec3& p : body.reach_points) reach = std::max(reach, -p.dot(spec.normal));
+      for (const auto& [centre, radius] : body.spheres)
+        reach = std::max(reach, radius - centre.dot(spec.normal));
+      const auto [a, b, behind] = barrier.face_coordinates(nodes_.x[k]);
+      const double depth = behind + reach + front;
+      if (depth > 1e-6 && std::abs(a) < 0.5 * spec.block.width &&
+          std::abs(b) < 0.5 * spec.block.height && behind < spec.block.depth)
+        throw error_at(c->source,
+                       fmt::format("rigid body '{}': its contact {} starts {:.4g} mm inside "
+                                   "barrier '{}'{}: move it onto or in front of the barrier's face",
+                                   m.rigid_bodies[r].name, c->sphere ? "sphere" : "box", depth,
+                                   spec.name, spec.bumper ? " (its bumper's face)" : ""));
       barrier.add_node(k, body, nodes_);
     }
     barriers_.push_back(std::move(barrier));
@@ -732,7 +746,8 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
 double Simulation::barrier_frequency() const {
   // The barriers' stiffness on a node is along their normals: at most the sum of them; acting
   // at a footprint's leading point it also turns the node, at most with the stiffness times the
-  // footprint's radius squared over the node's least rotary inertia.
+  // footprint's radius squared over the node's least rotary inertia. A spring at a lever on a
+  // node that translates and turns: its inverse mass there is 1/m + r^2/I, the two add.
   std::vector<double> stiffness(nodes_.size(), 0.0), turning(nodes_.size(), 0.0);
   for (const CrushableBarrier& b : barriers_)
     for (std::size_t k = 0; k < b.candidates(); ++k) {
@@ -741,10 +756,11 @@ double Simulation::barrier_frequency() const {
     }
   double w2 = 0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (stiffness[i] > 0 && contact_mass_[i] > 0)
-      w2 = std::max(w2, stiffness[i] / contact_mass_[i]);
+    double node_w2 = 0;
+    if (stiffness[i] > 0 && contact_mass_[i] > 0) node_w2 += stiffness[i] / contact_mass_[i];
     if (const double inertia = least_positive(nodes_.inertia[i]); turning[i] > 0 && inertia > 0)
-      w2 = std::max(w2, turning[i] / inertia);
+      node_w2 += turning[i] / inertia;
+    w2 = std::max(w2, node_w2);
   }
   return std::sqrt(w2);
 }

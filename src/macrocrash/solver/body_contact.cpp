@@ -71,6 +71,32 @@ void Simulation::assemble_body_contacts(const model::Model& m) {
       for (std::size_t node : rigid_[r].slaves) meets = meets || w.applies[node];
       skin.meets_wall.push_back(meets);
     }
+    // A skin that starts inside a wall would be crushed at once and thrown out with energy
+    // nothing supplied, as a node starting behind one would (§6): refused.
+    {
+      std::vector<Vec3> points;
+      if (c.sphere)
+        points.assign(1, c.centre);
+      else
+        points = box_corners(c.centre, c.axes, c.half_sizes);
+      for (std::size_t w = 0; w < walls_.size(); ++w) {
+        if (!skin.meets_wall[w]) continue;
+        const model::Wall& wall = walls_[w].spec;
+        double deepest = 0;
+        for (const Vec3& p : points)
+          if (walls_[w].covers(p, 0))
+            deepest =
+                std::max(deepest, (wall.point - p).dot(wall.normal) + (c.sphere ? c.radius : 0.0));
+        if (deepest > 1e-6)
+          throw error_at(c.source,
+                         fmt::format("rigid body '{}': its contact {} starts {:.4g} mm behind {}: "
+                                     "a skin cannot start crushed; move it onto or in front of "
+                                     "the wall",
+                                     rb.name, c.sphere ? "sphere" : "box", deepest,
+                                     wall.name.empty() ? std::string("the wall")
+                                                       : "wall '" + wall.name + "'"));
+      }
+    }
     skin.members.assign(member_of.size(), {});
     // A body's own members ride with it and never enter it.
     for (std::size_t g = 0; g < segments_.size(); ++g)
@@ -173,19 +199,28 @@ void Simulation::body_contact() {
       if (!s.meets_wall[w]) continue;
       const Vec3 plane = wall.point + time_ * wall.velocity;
       // A finite wall: only the box's points in front of its rectangle (the sphere's centre).
+      // A point that comes in front of the rectangle already well behind its plane, while the
+      // skin is not pressing the wall, has gone round its edge: it is beside the wall, as a
+      // node is (Wall::meets). A point pressing since the start is in contact.
+      const bool beside_possible = wall.width > 0 && time_ > 0 && !s.walls[w].pressing;
+      const double travel = 1.0 + dt_ * box.surface_speed;
       unsigned covered = 0;  // bit k: point k
       double deepest = -std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < points.size(); ++k)
         if (walls_[w].covers(points[k], time_)) {
+          const double depth = (plane - points[k]).dot(wall.normal);
+          if (beside_possible && depth + (s.sphere ? s.radius : 0.0) > travel) continue;
           covered |= 1u << k;
-          deepest = std::max(deepest, (plane - points[k]).dot(wall.normal));
+          deepest = std::max(deepest, depth);
         }
+      s.walls[w].pressing = false;
       if (!std::isfinite(deepest)) continue;  // off a finite wall's edge
       if (s.sphere) deepest += s.radius;
       if (deepest <= 0 && s.walls[w].deepest == 0) continue;
       const double f = s.walls[w].force(s.crush, s.stiffness, deepest);
       s.record.max_crush = std::max(s.record.max_crush, deepest);
       if (f <= 0) continue;
+      s.walls[w].pressing = true;
       Vec3 at = Vec3::Zero();
       int count = 0;
       const double tolerance = 1e-6 * (1 + s.half.norm() + s.radius);
@@ -308,9 +343,11 @@ double Simulation::skin_frequency() const {
     for (double J : nodes_.inertia[s.master])
       if (J > 0) I = std::min(I, J);
     const double arm = s.centre.norm() + (s.sphere ? s.radius : s.half.norm());
-    const double inverse_mass = 1 / M + (std::isfinite(I) ? arm * arm / I : 0.0);
+    // A spring between the body's point and a node: the two inverse masses add (a rigid
+    // wall is the node of infinite mass).
+    double inverse_mass = 1 / M + (std::isfinite(I) ? arm * arm / I : 0.0);
+    if (std::isfinite(s.lightest_near)) inverse_mass += 1 / s.lightest_near;
     w2 = std::max(w2, s.stiffness * inverse_mass);
-    if (std::isfinite(s.lightest_near)) w2 = std::max(w2, s.stiffness / s.lightest_near);
   }
   return std::sqrt(w2);
 }

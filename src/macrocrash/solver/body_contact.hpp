@@ -16,7 +16,8 @@ namespace macrocrash::solver {
 // The skin's force against penetration: loading along the crush curve (its last slope kept
 // beyond it), unloading and reloading elastic with `stiffness` from the deepest point reached.
 struct SkinContact {
-  double deepest = 0;  // deepest penetration so far, mm
+  double deepest = 0;     // deepest penetration so far, mm
+  bool pressing = false;  // a wall's: it pushed the skin last step
   double force(const Curve& crush, double stiffness, double penetration);
 };
 

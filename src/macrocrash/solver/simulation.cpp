@@ -400,7 +400,7 @@ Energies Simulation::energies() const {
   return e;
 }
 
-Simulation::MassCentre Simulation::mass_centre() const {
+Simulation::MassCentre Simulation::mass_centre(bool before_kick) const {
   MassCentre c;
   Vec3 moment = Vec3::Zero(), momentum = Vec3::Zero();
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
@@ -409,7 +409,7 @@ Simulation::MassCentre Simulation::mass_centre() const {
     const double m = nodes_.mass[i];
     c.mass += m;
     moment += m * displacement(i);
-    momentum += m * velocity(i);
+    momentum += m * (before_kick ? velocity_before_kick(i) : velocity(i));
   }
   if (c.mass > 0) {
     c.displacement = moment / c.mass;

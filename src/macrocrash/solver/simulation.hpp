@@ -95,6 +95,9 @@ class Simulation {
   Vec3 displacement(std::size_t i) const { return nodes_.x[i] - nodes_.x0[i]; }
   Vec3 rotation(std::size_t i) const;  // rotation vector of the triad (global), rad
   Vec3 velocity(std::size_t i) const { return 0.5 * (v_prev_[i] + nodes_.v[i]); }
+  // The velocity the step started from, before its kick: at step 0 the model's initial velocity,
+  // where velocity() is already halfway through an impulse at t = 0 (a node starting on a wall).
+  Vec3 velocity_before_kick(std::size_t i) const { return v_prev_[i]; }
   Vec3 reaction(std::size_t i) const { return reaction_[i]; }
   Vec3 reaction_moment(std::size_t i) const { return reaction_moment_[i]; }  // kN*mm
   Vec3 angular_momentum() const;
@@ -110,7 +113,7 @@ class Simulation {
     Vec3 displacement = Vec3::Zero();  // mm since t = 0
     Vec3 velocity = Vec3::Zero();      // m/s: the total momentum over the mass
   };
-  MassCentre mass_centre() const;
+  MassCentre mass_centre(bool before_kick = false) const;
   // control.stop_on_rebound: the body's centre now moves against its initial velocity.
   bool rebounded() const {
     return rebound_master_ >= 0 &&
