@@ -290,5 +290,46 @@ TEST(BodyContact, ABoxThatWentPastAFiniteWallsEdgeIsBesideItNotOnIt) {
   EXPECT_EQ(sim.body_skins()[0].record.peak, 0.0);
 }
 
+TEST(BodyContact, ABoxSlidingOnAFloorWithFrictionStopsWhereCoulombSays) {
+  // A 100 kg box resting on its skin on a floor with friction 0.3, under gravity, sliding at
+  // 2 m/s: it slows at mu g = 2.942 m/s^2 and stops after v^2 / (2 mu g) = 679.8 mm, in
+  // v / (mu g) = 679.8 ms, the 200 J it had going to friction. Its skin carries the weight
+  // (0.98 kN, 0.02 mm in) with a small elastic bounce, so the normal force is m g on average.
+  // The friction at its bottom face pitches it forward (its inertia that of a 400 x 400 x 100 mm
+  // solid box): the skin's force then moves towards the front edge with the penetration and
+  // holds it (at the deepest corners alone the force jumped there at the first tilt, and the
+  // box rocked and bounced, stopping 6 % late).
+  const auto m = testing::model_from(
+      "nodes: {1: [0, 0, 50]}\n"
+      "gravity: [0, 0, -9.80665 m/s^2]\n"
+      "rigid_bodies:\n"
+      "  - {name: crate, nodes: [1], mass: 100 kg, inertia: [1.417e6, 1.417e6, 2.667e6],\n"
+      "     contact: {box: {centre: [0, 0, 50], half_sizes: [200, 200, 50]},\n"
+      "               crush: [[0, 0], [1 mm, 50 kN], [100 mm, 50 kN]]}}\n"
+      "initial_velocity: [{nodes: [1], velocity: [2 m/s, 0, 0]}]\n"
+      "walls: [{name: floor, point: [0, 0, 0], normal: [0, 0, 1], friction: 0.3}]\n"
+      "control: {end_time: 800 ms}\n",
+      "skin_friction");
+  Simulation sim(m);
+  double worst = 0, stop_time = -1;
+  while (sim.time() < 800) {
+    sim.compute();
+    worst = std::max(worst, sim.energies().balance_error);
+    if (stop_time < 0 && sim.velocity(sim.rigid_body_node(0)).x() <= 0) stop_time = sim.time();
+    sim.advance();
+  }
+  sim.compute();
+  const double travel = sim.displacement(sim.rigid_body_node(0)).x();
+  const double mu_g = 0.3 * 9.80665e-3;  // mm/ms^2
+  std::printf("measured: travel %.2f mm, stop %.1f ms, friction %.2f J, turn %.3g rad\n", travel,
+              stop_time, sim.energies().friction, sim.rigid_body_rotation(0).norm());
+  EXPECT_NEAR(travel, 4 / (2 * mu_g), 0.02 * 4 / (2 * mu_g));
+  EXPECT_NEAR(stop_time, 2 / mu_g, 0.03 * 2 / mu_g);  // it bounces a little on its skin
+  EXPECT_NEAR(sim.energies().friction, 200, 0.02 * 200);
+  EXPECT_NEAR(sim.velocity(sim.rigid_body_node(0)).x(), 0, 0.05);
+  EXPECT_LT(sim.rigid_body_rotation(0).norm(), 0.01);
+  EXPECT_LT(worst, 0.01);
+}
+
 }  // namespace
 }  // namespace macrocrash

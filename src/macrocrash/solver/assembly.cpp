@@ -556,6 +556,7 @@ void Simulation::assemble(const model::Model& m) {
       body.offsets.push_back(P.transpose() * (nodes_.x[s] - X));
       body.frames.push_back(P.transpose());
     }
+    body.name = rb.name;
     rigid_.push_back(std::move(body));
   }
   contact_mass_ = nodes_.mass;

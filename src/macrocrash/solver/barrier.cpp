@@ -23,15 +23,6 @@ using Point2 = std::array<double, 2>;
 
 namespace {
 
-// The least positive principal inertia (0 if none): a body free to turn about some axes only
-// is turned about those by the barrier's moments.
-double least_positive(const Vec3& J) {
-  double least = 0;
-  for (int d = 0; d < 3; ++d)
-    if (J[d] > 0 && (least == 0 || J[d] < least)) least = J[d];
-  return least;
-}
-
 double cross(const Point2& o, const Point2& a, const Point2& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
@@ -598,7 +589,7 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
       const Vec3& v = nodes.v[c.node];
       const Vec3 vt = v - v.dot(spec_.normal) * spec_.normal;
       const Vec3 w = nodes.R[c.node] * nodes.w[c.node];
-      const double inertia = least_positive(nodes.inertia[c.node]);
+      const double inertia = detail::least_positive(nodes.inertia[c.node]);
       const double r2 = inertia > 0 ? c.radius * c.radius : 0.0;
       const double s2 = vt.squaredNorm(), t2 = r2 * w.squaredNorm();
       if ((s2 + t2) * dta > 1e-12) {
@@ -758,7 +749,8 @@ double Simulation::barrier_frequency() const {
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     double node_w2 = 0;
     if (stiffness[i] > 0 && contact_mass_[i] > 0) node_w2 += stiffness[i] / contact_mass_[i];
-    if (const double inertia = least_positive(nodes_.inertia[i]); turning[i] > 0 && inertia > 0)
+    if (const double inertia = detail::least_positive(nodes_.inertia[i]);
+        turning[i] > 0 && inertia > 0)
       node_w2 += turning[i] / inertia;
     w2 = std::max(w2, node_w2);
   }

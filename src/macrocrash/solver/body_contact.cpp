@@ -88,13 +88,13 @@ void Simulation::assemble_body_contacts(const model::Model& m) {
             deepest =
                 std::max(deepest, (wall.point - p).dot(wall.normal) + (c.sphere ? c.radius : 0.0));
         if (deepest > 1e-6)
-          throw error_at(c.source,
-                         fmt::format("rigid body '{}': its contact {} starts {:.4g} mm behind {}: "
-                                     "a skin cannot start crushed; move it onto or in front of "
-                                     "the wall",
-                                     rb.name, c.sphere ? "sphere" : "box", deepest,
-                                     wall.name.empty() ? std::string("the wall")
-                                                       : "wall '" + wall.name + "'"));
+          throw detail::error_at(
+              c.source, fmt::format("rigid body '{}': its contact {} starts {:.4g} mm behind {}: "
+                                    "a skin cannot start crushed; move it onto or in front of "
+                                    "the wall",
+                                    rb.name, c.sphere ? "sphere" : "box", deepest,
+                                    wall.name.empty() ? std::string("the wall")
+                                                      : "wall '" + wall.name + "'"));
       }
     }
     skin.members.assign(member_of.size(), {});
@@ -192,8 +192,7 @@ void Simulation::body_contact() {
       points.assign(1, centre);
     else
       points = box_corners(centre, A, s.half);
-    // Walls: the penetration is the deepest point's (a corner, or the sphere's lowest point);
-    // the force acts at the deepest points' middle (a face landing flat is pushed at its centre).
+    // Walls: the penetration is the deepest point's (a corner, or the sphere's lowest point).
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       const model::Wall& wall = walls_[w].spec;
       if (!s.meets_wall[w]) continue;
@@ -221,19 +220,24 @@ void Simulation::body_contact() {
       s.record.max_crush = std::max(s.record.max_crush, deepest);
       if (f <= 0) continue;
       s.walls[w].pressing = true;
+      // Where it acts: the pressed points' middle weighted by their penetration, as a bed of
+      // springs under the face would carry it. A face landing flat is pushed at its centre,
+      // one tilting onto an edge moves the force towards that edge smoothly (at the deepest
+      // points alone the force jumped from the face's centre to its edge at the first tilt,
+      // and a box sliding with friction rocked and bounced on that switch).
       Vec3 at = Vec3::Zero();
-      int count = 0;
-      const double tolerance = 1e-6 * (1 + s.half.norm() + s.radius);
+      double weight = 0;
       for (std::size_t k = 0; k < points.size(); ++k)
-        if ((covered >> k & 1u) &&
-            (plane - points[k]).dot(wall.normal) + (s.sphere ? s.radius : 0.0) >=
-                deepest - tolerance) {
-          at += points[k];
-          ++count;
+        if (covered >> k & 1u) {
+          const double depth = (plane - points[k]).dot(wall.normal) + (s.sphere ? s.radius : 0.0);
+          if (depth <= 0) continue;
+          at += depth * points[k];
+          weight += depth;
         }
-      at /= double(count);
+      at /= weight;
       if (s.sphere) at -= s.radius * wall.normal;
       push_contact(k, at, f * wall.normal);
+      if (wall.friction > 0) skin_friction(k, at, wall, f);
       skin_wall_force_[w] += f;
       s.record.peak = std::max(s.record.peak, f);
     }
@@ -333,19 +337,41 @@ void Simulation::body_contact() {
   }
 }
 
+void Simulation::skin_friction(std::size_t k, const Vec3& at, const model::Wall& wall,
+                               double normal_force) {
+  // Coulomb friction against the sliding of the body's point on the wall: mu times the skin's
+  // force, at most what stops that sliding within the step on the point's effective mass
+  // (1/M + |r x t|^2 / I; the least principal inertia, so never more), as a node's penalty
+  // friction is. Booked as friction, force and moment.
+  const Vec3 arm = at - nodes_.x[k];
+  const Vec3 vr = nodes_.v[k] + (nodes_.R[k] * nodes_.w[k]).cross(arm) - wall.velocity;
+  const Vec3 vt = vr - vr.dot(wall.normal) * wall.normal;
+  const double slide = vt.norm();
+  if (!(slide > 0)) return;
+  const Vec3 along = vt / slide;
+  double inverse_mass = 1 / nodes_.mass[k];
+  if (const double I = detail::least_positive(nodes_.inertia[k]); I > 0)
+    inverse_mass += arm.cross(along).squaredNorm() / I;
+  const double dta = 0.5 * (dt_prev_ + dt_);
+  const double ft = std::min(wall.friction * normal_force, slide / (inverse_mass * dta));
+  const Vec3 F = -ft * along, moment = arm.cross(F);
+  nodes_.f[k] += F;
+  f_friction_[k] += F;
+  nodes_.m[k] += moment;
+  m_friction_[k] += moment;
+}
+
 double Simulation::skin_frequency() const {
   // A skin's stiffness on the body's centre through the arm of its farthest point, and on a
   // member's node (the whole force can land on one node).
   double w2 = 0;
   for (const BodySkin& s : skins_) {
     const double M = nodes_.mass[s.master];
-    double I = std::numeric_limits<double>::infinity();
-    for (double J : nodes_.inertia[s.master])
-      if (J > 0) I = std::min(I, J);
+    const double I = detail::least_positive(nodes_.inertia[s.master]);
     const double arm = s.centre.norm() + (s.sphere ? s.radius : s.half.norm());
     // A spring between the body's point and a node: the two inverse masses add (a rigid
     // wall is the node of infinite mass).
-    double inverse_mass = 1 / M + (std::isfinite(I) ? arm * arm / I : 0.0);
+    double inverse_mass = 1 / M + (I > 0 ? arm * arm / I : 0.0);
     if (std::isfinite(s.lightest_near)) inverse_mass += 1 / s.lightest_near;
     w2 = std::max(w2, s.stiffness * inverse_mass);
   }

@@ -304,9 +304,7 @@ void Simulation::report_non_finite(std::size_t node) const {
             culprit = fmt::format(" (the force of {} element {} is not finite)", g->type_name(),
                                   g->ids[e]);
       }
-  const std::string who = node < node_ids_.size()
-                              ? fmt::format("node {}", node_ids_[node])
-                              : fmt::format("rigid body {}", node - node_ids_.size() + 1);
+  const std::string who = node_name(node);
   throw UnstableRun{
       fmt::format("unstable at t = {:.6g} ms (step {}): the velocity of {} is not "
                   "finite{}",
@@ -426,10 +424,14 @@ std::string Simulation::fastest_node() const {
       speed = nodes_.v[i].norm();
       best = i;
     }
-  const std::string who = best < node_ids_.size()
-                              ? fmt::format("node {}", node_ids_[best])
-                              : fmt::format("rigid body {}", best - node_ids_.size() + 1);
-  return fmt::format("{} (speed {:.4g} m/s)", who, speed);
+  return fmt::format("{} (speed {:.4g} m/s)", node_name(best), speed);
+}
+
+std::string Simulation::node_name(std::size_t i) const {
+  if (i < node_ids_.size()) return fmt::format("node {}", node_ids_[i]);
+  for (const RigidBody& r : rigid_)
+    if (r.master == i) return fmt::format("rigid body '{}'", r.name);
+  return fmt::format("internal node {}", i);
 }
 
 Vec3 Simulation::angular_momentum() const {

@@ -119,6 +119,8 @@ class Simulation {
     return rebound_master_ >= 0 &&
            velocity(std::size_t(rebound_master_)).dot(rebound_direction_) < 0;
   }
+  // "node 12" or "rigid body 'engine'": a node as the messages name it.
+  std::string node_name(std::size_t i) const;
   // "node 12 (v = 350 m/s)": the fastest node, to name the culprit of a runaway.
   std::string fastest_node() const;
 
@@ -178,6 +180,7 @@ class Simulation {
     }
   };
   struct RigidBody {
+    std::string name;
     std::size_t master;
     std::vector<std::size_t> slaves;
     std::vector<Vec3> offsets;  // body frame
@@ -230,6 +233,8 @@ class Simulation {
   void push_contact(std::size_t node, const Vec3& point, const Vec3& force);
   void body_contact();
   double skin_frequency() const;
+  // A skin's Coulomb friction on a wall it presses with normal_force at `at` (body k's master).
+  void skin_friction(std::size_t k, const Vec3& at, const model::Wall& wall, double normal_force);
   // A skin's box (or sphere) where its body is now: centre, axes, extent along the global axes,
   // and the fastest its surface moves.
   struct SkinBox {

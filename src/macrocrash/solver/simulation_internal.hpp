@@ -2,6 +2,7 @@
 // the chunk sizes of the parallel loops, the contact penalty, and input errors at a source.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <string>
 
@@ -22,6 +23,15 @@ inline InputError error_at(const model::Source& s, const std::string& message) {
 
 inline std::size_t chunks(std::size_t n, std::size_t size) {
   return (n + size - 1) / size;
+}
+
+// The least positive principal inertia (0 if none): a body free to turn about some axes only
+// is turned about those by a contact's moments.
+inline double least_positive(const Eigen::Vector3d& J) {
+  double least = 0;
+  for (int d = 0; d < 3; ++d)
+    if (J[d] > 0 && (least == 0 || J[d] < least)) least = J[d];
+  return least;
 }
 
 }  // namespace macrocrash::solver::detail
