@@ -331,5 +331,43 @@ TEST(BodyContact, ABoxSlidingOnAFloorWithFrictionStopsWhereCoulombSays) {
   EXPECT_LT(worst, 0.01);
 }
 
+TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
+  // The box's face (y = -10 to 70) pressing a straight 600 mm beam 0.142 mm deep: the member's
+  // force, the crush curve there (1.4214 kN), lands on the beam's nodes with its resultant under
+  // the box's centre, y = 30, whether the member is 2, 3 or 6 elements. The samples fall every
+  // 20 mm from the member's end in all three (half the box's half size), six of them pressed,
+  // at y = -20 ... 80; what differs is the nodes between elements: at y = 0 for 2 and 6
+  // elements, none pressed for 3. Each sample stands for its piece of the member, half a piece
+  // at an element's end; a node between two elements, sampled by both, counted twice before
+  // and pulled the resultant to y = 25.7.
+  for (int n : {2, 3, 6}) {
+    const auto m = testing::model_from(
+        "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+        "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
+        "nodes: {1: [0, -300, 0], 2: [0, 300, 0], 10: [44, 30, 0], 11: [64, 30, 0]}\n"
+        "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: " +
+            std::to_string(n) +
+            ", plastic: false}]\n"
+            "rigid_bodies:\n"
+            "  - {name: engine, nodes: [10, 11], mass: 20 kg, inertia: [1e5, 1e5, 1e5],\n"
+            "     contact: {box: {centre: [54, 30, 0], half_sizes: [40, 40, 40]}, crush: [[0, "
+            "0], [10 mm, 100 kN]]}}\n"
+            "control: {end_time: 1}\n",
+        "share_" + std::to_string(n));
+    Simulation sim(m);
+    sim.compute();
+    double total = 0, moment = 0;
+    for (std::size_t i = 0; i < sim.nodes().size(); ++i) {
+      if (i == sim.rigid_body_node(0)) continue;
+      total += sim.nodes().f[i].x();
+      moment += sim.nodes().f[i].x() * sim.nodes().x[i].y();
+    }
+    const double penetration = 10 * std::sqrt(2.0) - 14;  // the section's corner past the face
+    std::printf("measured: %d elements: %.4f kN at y = %.4f mm\n", n, total, moment / total);
+    EXPECT_NEAR(total, -10 * penetration, 1e-9);
+    EXPECT_NEAR(moment / total, 30, 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace macrocrash

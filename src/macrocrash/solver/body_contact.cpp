@@ -156,7 +156,9 @@ bool Simulation::note_skin_neighbours() {
 bool Simulation::take_lighter_nodes(BodySkin& s, const ContactSegment& seg) const {
   bool lighter = false;
   for (std::size_t node : {seg.a, seg.b})
-    if (rigid_of_[node] < 0 && nodes_.mass[node] > 0 && nodes_.mass[node] < s.lightest_near) {
+    // A node held in all three translations cannot be moved by the skin: a wall to it.
+    if (rigid_of_[node] < 0 && (fixed_[node] & 7) != 7 && nodes_.mass[node] > 0 &&
+        nodes_.mass[node] < s.lightest_near) {
       s.lightest_near = nodes_.mass[node];
       lighter = true;
     }
@@ -307,8 +309,12 @@ void Simulation::body_contact() {
         Deepest& best = deepest[seg.member];
         if (depth > best.depth) best = {depth, g, t, normal};
         if (depth > 0) {
-          inside_.push_back({depth, g, t, normal});
-          depth_sum_[seg.member] += depth;
+          // Each sample stands for its piece of the segment, half a piece at the segment's ends:
+          // a node between two elements of a member is sampled by both, once in all, so the
+          // share does not depend on how the member is divided.
+          const double weight = depth * (j == 0 || j == n ? 0.5 : 1.0) * L / n;
+          inside_.push_back({depth, g, t, normal, weight});
+          depth_sum_[seg.member] += weight;
         }
       }
     }
@@ -326,7 +332,7 @@ void Simulation::body_contact() {
     }
     for (const SamplePoint& q : inside_) {
       const ContactSegment& seg = segments_[q.segment];
-      const double f = force[seg.member] * q.depth / depth_sum_[seg.member];
+      const double f = force[seg.member] * q.weight / depth_sum_[seg.member];
       if (!(f > 0)) continue;
       const Vec3 F = f * q.normal;
       const Vec3 p = (1 - q.t) * nodes_.x[seg.a] + q.t * nodes_.x[seg.b];

@@ -77,6 +77,7 @@ struct SamplePoint {
   std::size_t segment = 0;
   double t = 0;
   Vec3 normal = Vec3::Zero();
+  double weight = 0;  // its share of the member's force: depth times the length it stands for
 };
 
 }  // namespace macrocrash::solver
