@@ -369,5 +369,39 @@ TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
   }
 }
 
+TEST(BodyContact, ACrushedSkinReboundingOffAFiniteFloorLandsOnItAgain) {
+  // A 100 kg box at 5 m/s, pushed down by 20 kN, crushes its skin 48.7 mm into a 2 x 2 m floor,
+  // springs back off it and lands again: on a finite floor as on an infinite one, impulse for
+  // impulse. Its corners stay in front of the floor's rectangle throughout, so they are on it
+  // however deep; when only a skin that pressed counted as on it, the unloaded skin (48 mm in,
+  // force nil) was taken for one that had gone round the edge, and the box fell through.
+  auto model = [](bool finite) {
+    return testing::model_from(
+        std::string("nodes: {1: [0, 0, 100]}\n"
+                    "rigid_bodies:\n"
+                    "  - {name: b, nodes: [1], mass: 100, inertia: [1.0e6, 1.0e6, 1.0e6],\n"
+                    "     contact: {box: {centre: [0, 0, 100], half_sizes: [100, 100, 100]},\n"
+                    "               crush: [[0, 0], [10, 50], [200, 60]]}}\n"
+                    "initial_velocity: [{nodes: [1], velocity: [0, 0, -5]}]\n"
+                    "loads: [{nodes: [1], force: [0, 0, -20]}]\n"
+                    "walls: [{name: floor, point: [0, 0, 0], normal: [0, 0, 1]") +
+            (finite ? ", size: [2000, 2000], up: [0, 1, 0]" : "") +
+            "}]\n"
+            "control: {end_time: 60, max_dt: 0.01}\n",
+        finite ? "rebound_finite" : "rebound_infinite");
+  };
+  Simulation finite(model(true)), infinite(model(false));
+  testing::run_to(finite, 60);
+  testing::run_to(infinite, 60);
+  std::printf("measured: impulse %.4f (finite) and %.4f N s (infinite), lowest %.3f mm\n",
+              finite.walls()[0].impulse, infinite.walls()[0].impulse,
+              finite.body_skins()[0].record.max_crush);
+  EXPECT_GT(finite.walls()[0].last_contact, 40);  // it landed again
+  EXPECT_NEAR(finite.walls()[0].impulse, infinite.walls()[0].impulse,
+              1e-9 * infinite.walls()[0].impulse);
+  EXPECT_NEAR(finite.nodes().x[finite.rigid_body_node(0)].z(),
+              infinite.nodes().x[infinite.rigid_body_node(0)].z(), 1e-9);
+}
+
 }  // namespace
 }  // namespace macrocrash

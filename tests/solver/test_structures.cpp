@@ -220,7 +220,7 @@ TEST(StableStep, TheStructuresHighestModeLengthensTheElementBound) {
       "  - {id: 2, type: spring, nodes: [2, 3], direction: [1, 0, 0], stiffness: 100 kN/mm}\n"
       "  - {id: 3, type: mass, node: 2, mass: 1 kg}\n"
       "  - {id: 4, type: mass, node: 3, mass: 1 kg}\n"
-      "control: {end_time: 1 ms}\n",
+      "control: {end_time: 100 ms}\n",
       "two_springs");
   const Simulation sim(m);
   const double assembled = 2 / std::sqrt((3 + std::sqrt(5.0)) / 2 * 100);

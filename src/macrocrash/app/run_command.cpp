@@ -19,6 +19,7 @@
 #include <memory>
 
 #include "macrocrash/core/input_error.hpp"
+#include "macrocrash/core/json_text.hpp"
 #include "macrocrash/model/model_reader.hpp"
 #include "macrocrash/output/atomic_file.hpp"
 #include "macrocrash/output/run_output.hpp"
@@ -207,7 +208,7 @@ int run(const RunArgs& a) {
   try {
     output::write_files_atomically(
         {{dir + "/history.csv", history.csv(info.wall_forces_cfc60, info.crash)},
-         {dir + "/summary.json", output::summary(m, *sim, info).dump(2) + "\n"}});
+         {dir + "/summary.json", json_text(output::summary(m, *sim, info)) + "\n"}});
   } catch (const std::runtime_error& e) {
     std::cerr << "macrocrash run: " << e.what() << "\n";
     return 1;

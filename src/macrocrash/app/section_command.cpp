@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "macrocrash/core/input_error.hpp"
+#include "macrocrash/core/json_text.hpp"
 #include "macrocrash/core/units.hpp"
 #include "macrocrash/output/atomic_file.hpp"
 #include "macrocrash/section/analysis.hpp"
@@ -52,7 +53,7 @@ int run_section(const SectionArgs& a) {
     std::vector<output::FileContent> files;
     if (!a.csv.empty()) files.push_back({a.csv, section::curve_csv(result)});
     if (!a.json.empty() && a.json != "-")
-      files.push_back({a.json, section::to_json(result).dump(2) + "\n"});
+      files.push_back({a.json, json_text(section::to_json(result)) + "\n"});
     try {
       output::write_files_atomically(files);
     } catch (const std::runtime_error& e) {
@@ -60,7 +61,7 @@ int run_section(const SectionArgs& a) {
       return 2;
     }
     if (a.json == "-")
-      std::cout << section::to_json(result).dump(2) << "\n";
+      std::cout << json_text(section::to_json(result)) << "\n";
     else
       std::cout << section::text_report(result);
     return 0;

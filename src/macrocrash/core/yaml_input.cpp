@@ -76,7 +76,9 @@ const std::string& Reader::file_of(const std::string& key) const {
 }
 
 void Reader::fail(const YAML::Node& at, const std::string& key, const std::string& message) const {
-  int line = 0, col = 0;
+  // A node made by the program (the map an include merges) has no place in a file: the file's
+  // start names it then.
+  int line = 1, col = 1;
   if (at.IsDefined() && at.Mark().line >= 0) {
     line = at.Mark().line + 1;
     col = at.Mark().column + 1;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "macrocrash/core/yaml_input.hpp"
@@ -21,7 +22,13 @@ namespace u = macrocrash::units;
 
 constexpr double kMaxCoordinate = 1e7;  // mm
 constexpr double kMaxLength = 1e6;
-constexpr double kFastestVelocity = 1e4;  // m/s (= mm/ms)
+constexpr double kFastestVelocity = 1e4;  // m/s (= mm/ms), beyond a crash or a bullet
+
+const std::vector<std::string_view> kTopLevelKeys{
+    "title",        "materials", "sections", "nodes",      "members",          "elements",
+    "rigid_bodies", "fixed",     "loads",    "prescribed", "initial_velocity", "walls",
+    "gravity",      "control",   "output",   "parts",      "joints",           "barriers",
+    "include"};
 
 class ModelReader {
  public:
@@ -46,7 +53,9 @@ class ModelReader {
       in_.fail(inc, "include", "no file '" + included.string() + "'");
     const YAML::Node base = yaml_input::load_file(included.string());
     yaml_input::Reader base_in(included.string());
-    base_in.reject_duplicate_keys(base, "");
+    // Both files' keys are checked where they stand: the merged map has no place in either.
+    in_.expect_map(root_, "", kTopLevelKeys);
+    base_in.expect_map(base, "", kTopLevelKeys);
     YAML::Node merged(YAML::NodeType::Map);
     for (const auto& kv : root_) {
       const std::string key = kv.first.as<std::string>();
@@ -67,10 +76,7 @@ class ModelReader {
   }
 
   Model read() {
-    in_.expect_map(root_, "",
-                   {"title", "materials", "sections", "nodes", "members", "elements",
-                    "rigid_bodies", "fixed", "loads", "prescribed", "initial_velocity", "walls",
-                    "gravity", "control", "output", "parts", "joints", "barriers", "include"});
+    in_.expect_map(root_, "", kTopLevelKeys);
     if (root_["title"]) model_.title = in_.string(root_["title"], "title");
     read_materials();
     read_sections();
@@ -110,7 +116,29 @@ class ModelReader {
 
   Vec3 vec3(const YAML::Node& n, const std::string& key, u::Dimension d) const {
     if (!n.IsSequence() || n.size() != 3) in_.fail(n, key, "expected a list of three values");
-    return {in_.quantity(n[0], key, d), in_.quantity(n[1], key, d), in_.quantity(n[2], key, d)};
+    const Vec3 v{in_.quantity(n[0], key, d), in_.quantity(n[1], key, d),
+                 in_.quantity(n[2], key, d)};
+    // Far beyond anything in a crash model, and large enough to overflow what the run computes
+    // from it (a barrier at 1e300 mm overflowed its cell indices; a velocity of 1e300 m/s its
+    // kinetic energy).
+    const double bound = plausible_bound(d);
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(v[k]) > bound)
+        in_.fail(n[std::size_t(k)], key,
+                 fmt::format("'{}' is implausibly large (above {:g} {})",
+                             n[std::size_t(k)].Scalar(), bound, u::internal_unit_name(d)));
+    return v;
+  }
+
+  static double plausible_bound(u::Dimension d) {
+    if (d == u::kLength) return kMaxCoordinate;
+    if (d == u::kVelocity) return kFastestVelocity;
+    if (d == u::kAngularVelocity) return 1e3;  // rad/ms
+    if (d == u::kAcceleration) return 1e4;     // mm/ms^2, a million g
+    if (d == u::kForce) return 1e9;            // kN
+    if (d == u::kMoment) return 1e12;          // kN mm
+    if (d == u::kInertia) return 1e15;         // kg mm^2
+    return std::numeric_limits<double>::infinity();
   }
 
   Vec3 direction(const YAML::Node& n, const std::string& key) const {
@@ -668,13 +696,7 @@ class ModelReader {
       in_.expect_map(v, key, {"nodes", "node", "velocity", "angular"});
       InitialVelocity iv;
       iv.nodes = nodes_of(v, key);
-      if (v["velocity"]) {
-        iv.velocity = vec3(v["velocity"], key + ".velocity", u::kVelocity);
-        // mm/ms = m/s; well beyond a crash (or a bullet), and its energy would overflow.
-        if (iv.velocity->norm() > kFastestVelocity)
-          in_.fail(v["velocity"], key + ".velocity",
-                   fmt::format("is implausibly large (above {:g} m/s)", kFastestVelocity));
-      }
+      if (v["velocity"]) iv.velocity = vec3(v["velocity"], key + ".velocity", u::kVelocity);
       if (v["angular"]) iv.angular = vec3(v["angular"], key + ".angular", u::kAngularVelocity);
       if (!iv.velocity && !iv.angular)
         in_.fail(v, key, "an initial velocity needs a 'velocity' or an 'angular' velocity");
@@ -1097,6 +1119,7 @@ class ModelReader {
   void read_joints() {
     const YAML::Node js = list("joints");
     if (!js) return;
+    std::set<std::string> names;
     for (std::size_t i = 0; i < js.size(); ++i) {
       const std::string key = "joints[" + std::to_string(i) + "]";
       const YAML::Node j = js[i];
@@ -1104,6 +1127,9 @@ class ModelReader {
       Joint joint;
       joint.name =
           j["name"] ? in_.string(j["name"], key + ".name") : "joint_" + std::to_string(i + 1);
+      // The summary's joints are keyed by name.
+      if (!names.insert(joint.name).second)
+        in_.fail(j["name"] ? j["name"] : j, key + ".name", "duplicate joint name");
       joint.source = source(j, key);
       const YAML::Node core = in_.require(j, key, "core");
       joint.core = in_.integer(core, key + ".core", 1, 1 << 30);
@@ -1135,6 +1161,9 @@ class ModelReader {
         Leg leg;
         leg.node = l;
         leg.id = in_.integer(l, key + ".legs", 1, 1 << 30);
+        for (const Leg& other : resolved)
+          if (other.id == leg.id)
+            in_.fail(l, key + ".legs", "element " + std::to_string(leg.id) + " is listed twice");
         leg.member = member_with_id(leg.id);
         ElementSpec* first = element_with_id(leg.id);
         if (!first)

@@ -49,6 +49,8 @@ CrashPulseRecorder::Motion CrashPulseRecorder::motion(const solver::Simulation& 
 void CrashPulseRecorder::observe(const solver::Simulation& sim) {
   if (!enabled_) return;
   const Motion now = motion(sim);
+  // A state that is no longer finite stops the run at its history row; it is not a figure.
+  if (!now.displacement.allFinite() || !now.velocity.allFinite()) return;
   const double t = sim.time();
   if (direction_.isZero()) {
     if (now.velocity.norm() <= kAtRest) return;

@@ -18,6 +18,7 @@
 #include <optional>
 #include <sstream>
 
+#include "macrocrash/core/json_text.hpp"
 #include "macrocrash/output/svg_plot.hpp"
 #include "macrocrash/validation/axial_validation.hpp"
 
@@ -134,7 +135,7 @@ std::string cell(const json& v) {
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + cell(v[i]);
     return s + ")";
   }
-  return xml_escaped(v.dump());
+  return xml_escaped(json_text(v, -1));
 }
 
 struct Column {

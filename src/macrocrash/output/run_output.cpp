@@ -121,7 +121,6 @@ solver::Energies HistoryRecorder::record(const solver::Simulation& sim) {
   row.reserve(header_.size());
   row.push_back(sim.time());
   const solver::Energies e = sim.energies();
-  max_error_ = std::max(max_error_, e.balance_error);
   for (double v : {e.kinetic, e.internal, e.external_work, e.wall, e.damping, e.friction, e.barrier,
                    e.added_mass, e.mass_scaling, e.balance_error})
     row.push_back(v);
@@ -162,6 +161,7 @@ solver::Energies HistoryRecorder::record(const solver::Simulation& sim) {
           sim.time(), k < header_.size() ? header_[k] : std::string("a history value"),
           sim.fastest_node())};
     }
+  max_error_ = std::max(max_error_, e.balance_error);
   rows_.push_back(std::move(row));
   crash_.record(sim);
   return e;
@@ -332,10 +332,33 @@ std::string vtu(const solver::Simulation& sim) {
   return s;
 }
 
+namespace {
+
+// Whether a number in the text was written as nan or inf (a word of its own among the values).
+bool holds_non_finite(const std::string& text) {
+  auto separator = [](char c) { return c == ' ' || c == '\n' || c == '"' || c == '>' || c == '<'; };
+  for (const char* word : {"nan", "inf"})
+    for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+      std::size_t start = at;
+      if (start > 0 && text[start - 1] == '-') --start;
+      const std::size_t end = at + 3;
+      if ((start == 0 || separator(text[start - 1])) &&
+          (end == text.size() || separator(text[end])))
+        return true;
+    }
+  return false;
+}
+
+}  // namespace
+
 void StateWriter::write(const solver::Simulation& sim) {
   const std::string name = fmt::format("states/state_{:04d}.vtu", times_.size());
+  const std::string text = vtu(sim);
+  // A state that is no longer finite (the last one of a run gone unstable) is not written: the
+  // states already written are the run's.
+  if (holds_non_finite(text)) return;
   std::filesystem::create_directories(dir_ + "/states");
-  write_file_atomically(dir_ + "/" + name, vtu(sim));
+  write_file_atomically(dir_ + "/" + name, text);
   times_.push_back(sim.time());
   std::string pvd =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "

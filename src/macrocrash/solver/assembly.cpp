@@ -964,6 +964,12 @@ double Simulation::choose_step(double margin, std::vector<ElementStep>* per_elem
     dt = *control_.max_dt;
     step_limited_by_ = "control.max_dt";
   }
+  // At least ten steps to the end time: a step longer than twice it took none (a soft spring
+  // stepping 57 ms in a 5 ms run reported completed at 0 ms), and one near it stopped short.
+  if (const double cap = control_.end_time / 10; dt > cap) {
+    dt = cap;
+    step_limited_by_ = "a tenth of control.end_time";
+  }
   // Without control.min_dt a step below a tenth of a nanosecond (1e10 steps a second) stops
   // the run too: nothing physical in a crash model steps that finely, and such a run never
   // ends (a density of 1e-300 kg/mm^3 was accepted and stepped at 1.7e-149 ms).
@@ -1415,8 +1421,15 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element, double glo
       constexpr double kTolerance = 3e-2;
       Spectra::SymEigsSolver<ScaledStiffness> eigs(op, 1, std::min<Eigen::Index>(size, 8));
       eigs.init(start.data());
-      eigs.compute(Spectra::SortRule::LargestAlge, 50, kTolerance);
-      if (eigs.info() == Spectra::CompInfo::Successful) {
+      // A failure inside (a tridiagonal eigenproblem of a degenerate model: E = 1e-300 GPa
+      // threw) leaves the element bound, which is safe.
+      bool solved = false;
+      try {
+        eigs.compute(Spectra::SortRule::LargestAlge, 50, kTolerance);
+        solved = eigs.info() == Spectra::CompInfo::Successful;
+      } catch (const std::exception&) {
+      }
+      if (solved) {
         // A symmetric matrix has an eigenvalue within the residual of a Ritz value.
         const double global_dt = 2 / std::sqrt(eigs.eigenvalues()(0) * (1 + kTolerance));
         const Eigen::VectorXd top = eigs.eigenvectors().col(0);

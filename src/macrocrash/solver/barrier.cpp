@@ -179,9 +179,11 @@ std::array<int, 2> CrushableBarrier::cell_range(double a, double b, int axis) co
   const int n = axis == 0 ? nu_ : nv_;
   const double size = axis == 0 ? du_ : dv_;
   const double half = 0.5 * (axis == 0 ? spec_.block.width : spec_.block.height);
-  const int lo = std::max(0, int(std::floor((a + half) / size + 1e-9)));
-  const int hi = std::min(n - 1, int(std::ceil((b + half) / size - 1e-9)) - 1);
-  return {lo, hi};
+  // In doubles first: a coordinate far off the face (or not finite) must not overflow an int.
+  const double first = std::floor((a + half) / size + 1e-9);
+  const double last = std::ceil((b + half) / size - 1e-9) - 1;
+  if (!(first <= last) || last < 0 || first > n - 1) return {0, -1};
+  return {int(std::max(0.0, first)), int(std::min(double(n - 1), last))};
 }
 
 double CrushableBarrier::covered_fraction(const FacePolygon& p, int i, int j) const {
@@ -714,20 +716,37 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
         body.reach_points = corners;
         body.solids.push_back(std::move(corners));
       }
-      // As a node's: a box or sphere already inside the block's volume is refused.
-      double reach = -std::numeric_limits<double>::infinity();
-      for (const Vec3& p : body.reach_points) reach = std::max(reach, -p.dot(spec.normal));
+      // As a node's: a box or sphere already inside the block's volume is refused, judged at
+      // its corners (the sphere's nearest point) and, for a box that spans the face, at its
+      // centre with its reach.
+      auto inside = [&](const Vec3& x, double reach) {
+        const auto [a, b, behind] = barrier.face_coordinates(x);
+        const double depth = behind + reach + front;
+        return std::pair{depth > 1e-6 && std::abs(a) < 0.5 * spec.block.width &&
+                             std::abs(b) < 0.5 * spec.block.height && behind < spec.block.depth,
+                         depth};
+      };
+      std::pair<bool, double> found{false, 0.0};
+      for (const Vec3& p : body.reach_points) {
+        if (const auto at = inside(nodes_.x[k] + p, 0.0); at.first && at.second > found.second)
+          found = at;
+      }
       for (const auto& [centre, radius] : body.spheres)
-        reach = std::max(reach, radius - centre.dot(spec.normal));
-      const auto [a, b, behind] = barrier.face_coordinates(nodes_.x[k]);
-      const double depth = behind + reach + front;
-      if (depth > 1e-6 && std::abs(a) < 0.5 * spec.block.width &&
-          std::abs(b) < 0.5 * spec.block.height && behind < spec.block.depth)
-        throw error_at(c->source,
-                       fmt::format("rigid body '{}': its contact {} starts {:.4g} mm inside "
-                                   "barrier '{}'{}: move it onto or in front of the barrier's face",
-                                   m.rigid_bodies[r].name, c->sphere ? "sphere" : "box", depth,
-                                   spec.name, spec.bumper ? " (its bumper's face)" : ""));
+        if (const auto at = inside(nodes_.x[k] + centre, radius); at.first) found = at;
+      if (!found.first && !c->sphere) {
+        // The box's own centre, with the reach of its corners from it.
+        double from_centre = -std::numeric_limits<double>::infinity();
+        for (const Vec3& p : box_corners(c->centre, c->axes, c->half_sizes))
+          from_centre = std::max(from_centre, -(p - c->centre).dot(spec.normal));
+        found = inside(c->centre, from_centre);
+      }
+      if (found.first)
+        throw error_at(
+            c->source,
+            fmt::format("rigid body '{}': its contact {} starts {:.4g} mm inside "
+                        "barrier '{}'{}: move it onto or in front of the barrier's face",
+                        m.rigid_bodies[r].name, c->sphere ? "sphere" : "box", found.second,
+                        spec.name, spec.bumper ? " (its bumper's face)" : ""));
       barrier.add_node(k, body, nodes_);
     }
     barriers_.push_back(std::move(barrier));

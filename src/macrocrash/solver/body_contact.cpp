@@ -200,28 +200,35 @@ void Simulation::body_contact() {
       if (!s.meets_wall[w]) continue;
       const Vec3 plane = wall.point + time_ * wall.velocity;
       // A finite wall: only the box's points in front of its rectangle (the sphere's centre).
-      // A point that comes in front of the rectangle already well behind its plane, while the
-      // skin is not pressing the wall, has gone round its edge: it is beside the wall, as a
-      // node is (Wall::meets). A point pressing since the start is in contact.
-      const bool beside_possible = wall.width > 0 && time_ > 0 && !s.walls[w].pressing;
+      // A point that comes in front of the rectangle already well behind its plane has gone
+      // round its edge: it is beside the wall, as a node is (Wall::meets), until it is back in
+      // front of the plane or off the rectangle. A point in front of the rectangle since the
+      // last step stays in contact however deep (a crushed skin rebounding and coming back).
+      SkinContact& contact = s.walls[w];
+      const bool finite = wall.width > 0 && time_ > 0;
       const double travel = 1.0 + dt_ * box.surface_speed;
-      unsigned covered = 0;  // bit k: point k
+      unsigned covered = 0, in_front = 0;  // bit k: point k
       double deepest = -std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < points.size(); ++k)
-        if (walls_[w].covers(points[k], time_)) {
-          const double depth = (plane - points[k]).dot(wall.normal);
-          if (beside_possible && depth + (s.sphere ? s.radius : 0.0) > travel) continue;
-          covered |= 1u << k;
-          deepest = std::max(deepest, depth);
-        }
-      s.walls[w].pressing = false;
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        if (!walls_[w].covers(points[k], time_)) continue;
+        const unsigned bit = 1u << k;
+        in_front |= bit;
+        const double depth = (plane - points[k]).dot(wall.normal);
+        const double penetration = depth + (s.sphere ? s.radius : 0.0);
+        if (finite && !(contact.in_front & bit) && penetration > travel) contact.beside |= bit;
+        if (penetration <= 0) contact.beside &= ~bit;
+        if (contact.beside & bit) continue;
+        covered |= bit;
+        deepest = std::max(deepest, depth);
+      }
+      contact.beside &= in_front;
+      contact.in_front = in_front;
       if (!std::isfinite(deepest)) continue;  // off a finite wall's edge
       if (s.sphere) deepest += s.radius;
       if (deepest <= 0 && s.walls[w].deepest == 0) continue;
       const double f = s.walls[w].force(s.crush, s.stiffness, deepest);
       s.record.max_crush = std::max(s.record.max_crush, deepest);
       if (f <= 0) continue;
-      s.walls[w].pressing = true;
       // Where it acts: the pressed points' middle weighted by their penetration, as a bed of
       // springs under the face would carry it. A face landing flat is pushed at its centre,
       // one tilting onto an edge moves the force towards that edge smoothly (at the deepest
@@ -236,6 +243,17 @@ void Simulation::body_contact() {
           at += depth * points[k];
           weight += depth;
         }
+      // (Round-off can leave a force with no point in: it acts at the deepest, as it is.)
+      if (!(weight > 0)) {
+        for (std::size_t k = 0; k < points.size(); ++k)
+          if ((covered >> k & 1u) &&
+              (plane - points[k]).dot(wall.normal) + (s.sphere ? s.radius : 0.0) >=
+                  deepest - 1e-12) {
+            at = points[k];
+            weight = 1;
+            break;
+          }
+      }
       at /= weight;
       if (s.sphere) at -= s.radius * wall.normal;
       push_contact(k, at, f * wall.normal);

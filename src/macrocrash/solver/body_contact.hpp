@@ -16,8 +16,10 @@ namespace macrocrash::solver {
 // The skin's force against penetration: loading along the crush curve (its last slope kept
 // beyond it), unloading and reloading elastic with `stiffness` from the deepest point reached.
 struct SkinContact {
-  double deepest = 0;     // deepest penetration so far, mm
-  bool pressing = false;  // a wall's: it pushed the skin last step
+  double deepest = 0;  // deepest penetration so far, mm
+  // A wall's, bit k for the box's corner k: in front of its rectangle last step; gone round its
+  // edge (beside it, not on it).
+  unsigned in_front = 0, beside = 0;
   double force(const Curve& crush, double stiffness, double penetration);
 };
 
