@@ -69,15 +69,27 @@ int plot(const PlotArgs& a) {
       }
       return cols.size() == 1 ? std::stod(row.at(cols[0])) : std::sqrt(sum);
     };
-    for (const auto& row : validation::read_csv(file))
-      s.points.emplace_back(magnitude(row, xs), magnitude(row, ys));
+    // A row cut short or a value that is no number (a history truncated by a full disk) is
+    // bad input, named by its line, not an abort.
+    std::size_t line = 1;
+    for (const auto& row : validation::read_csv(file)) {
+      ++line;
+      try {
+        s.points.emplace_back(magnitude(row, xs), magnitude(row, ys));
+      } catch (const std::exception&) {
+        std::cerr << file << ":" << line << ": " << a.x << " / " << a.y
+                  << ": the row is short or holds a value that is not a number\n";
+        return 2;
+      }
+    }
     p.series.push_back(std::move(s));
   }
   try {
     output::write_files_atomically({{a.output, output::line_plot_svg(p)}});
   } catch (const std::exception& e) {
-    std::cerr << "macrocrash plot: " << e.what() << "\n";
-    return 1;
+    // An output that cannot be written (no such folder, no permission) is the command line's.
+    std::cerr << a.output << ": " << e.what() << "\n";
+    return 2;
   }
   return 0;
 }

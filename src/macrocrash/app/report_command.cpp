@@ -58,8 +58,9 @@ int report(const ReportArgs& a) {
   try {
     output::write_file_atomically(out, html);
   } catch (const std::runtime_error& e) {
-    std::cerr << "macrocrash report: " << e.what() << "\n";
-    return 1;
+    // An output that cannot be written (no permission) is the command line's.
+    std::cerr << out << ": " << e.what() << "\n";
+    return 2;
   }
   if (options.three_js.empty())
     std::cerr << "macrocrash report: note: no three.js at " << three.string()

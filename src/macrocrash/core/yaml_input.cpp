@@ -49,9 +49,14 @@ YAML::Node load_file(const std::string& path) {
     throw InputError{path, 0, 0, "", "is a directory, not a file"};
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError{path, 0, 0, "", "cannot open the file"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  // Read at most that much: a device (/dev/zero) or a huge file is no model, and reading it
+  // whole took all the memory there was.
+  constexpr std::streamsize kLargestFile = 64 << 20;
+  std::string text(std::size_t(kLargestFile) + 1, '\0');
+  in.read(text.data(), kLargestFile + 1);
+  text.resize(std::size_t(in.gcount()));
+  if (std::streamsize(text.size()) > kLargestFile)
+    throw InputError{path, 0, 0, "", "the file is larger than 64 MB: not a model or section file"};
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError{path, 0, 0, "", "the file is empty"};
   for (unsigned char c : text)

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <set>
+#include <tuple>
 
 #include "macrocrash/core/yaml_input.hpp"
 #include "macrocrash/model/beam_section.hpp"
@@ -181,6 +182,11 @@ class ModelReader {
     for (const auto& p : n) {
       if (!p.IsSequence() || p.size() != 2) in_.fail(p, key, "expected a pair [x, y]");
       const double x = in_.quantity(p[0], key, dx), y = in_.quantity(p[1], key, dy);
+      for (const auto& [value, node, d] : {std::tuple{x, p[0], dx}, std::tuple{y, p[1], dy}})
+        if (std::abs(value) > plausible_bound(d))
+          in_.fail(node, key,
+                   fmt::format("'{}' is implausibly large (above {:g} {})", node.Scalar(),
+                               plausible_bound(d), u::internal_unit_name(d)));
       if (x_non_negative && x < 0) in_.fail(p[0], key, "must not be negative");
       if (!c.x.empty() && x <= c.x.back()) in_.fail(p[0], key, "x values must increase");
       c.x.push_back(x);

@@ -2,6 +2,8 @@
 // a message instead of computing nonsense.
 #include "macrocrash/section/section_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -14,6 +16,7 @@ namespace u = macrocrash::units;
 
 constexpr double kMaxDimension = 10000;  // mm: a 10 m section is surely a unit mistake
 constexpr double kMaxThickness = 100;    // mm
+constexpr double kThinnestWall = 1e-3;   // mm
 constexpr double kMaxStress = 5;         // GPa
 constexpr double kMaxModulus = 1000;     // GPa
 constexpr double kMaxDensity = 25e-6;    // kg/mm^3 (25 g/cm^3)
@@ -43,11 +46,21 @@ SectionSpec read_section_map(const Reader& in, const YAML::Node& s, const std::s
   auto dim = [&](const char* k) {
     return in.positive(in.require(s, key, k), key + "." + k, u::kLength, kMaxDimension);
   };
+  // A wall thinner than a micrometre is no sheet metal, and its folding has no solution
+  // (1e-300 mm came out as "no compatible folding pattern" with no place in the file).
+  auto thin_check = [&](const char* k, double t) {
+    if (t > 0 && t < kThinnestWall)
+      in.fail(
+          s[k], key + "." + k,
+          fmt::format("'{}' is implausibly thin (below {:g} mm)", s[k].Scalar(), kThinnestWall));
+    return t;
+  };
   auto thick = [&](const char* k) {
-    return in.positive(in.require(s, key, k), key + "." + k, u::kLength, kMaxThickness);
+    return thin_check(k,
+                      in.positive(in.require(s, key, k), key + "." + k, u::kLength, kMaxThickness));
   };
   auto opt_thick = [&](const char* k) {
-    return in.optional_positive(s, key, k, u::kLength, kMaxThickness).value_or(0.0);
+    return thin_check(k, in.optional_positive(s, key, k, u::kLength, kMaxThickness).value_or(0.0));
   };
   const Keys common{"shape", "name", "length"};
   const Keys extras(extra);
@@ -207,6 +220,9 @@ material::Material read_material_map(const Reader& in, const YAML::Node& m, cons
                        1e12);
     cs.q = in.positive(in.require(r, key + ".strain_rate", "q"), key + ".strain_rate.q",
                        u::kDimensionless, 100);
+    // 1/q is a power of the strain rate: q = 1e-300 overflowed the rate factor to inf.
+    if (cs.q < 0.1)
+      in.fail(r["q"], key + ".strain_rate.q", "is implausibly small (below 0.1; metals: 1-12)");
     mat.strain_rate = cs;
   }
   return mat;
