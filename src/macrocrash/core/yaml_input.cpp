@@ -51,12 +51,15 @@ YAML::Node load_file(const std::string& path) {
   if (!in) throw InputError{path, 0, 0, "", "cannot open the file"};
   // Read at most that much: a device (/dev/zero) or a huge file is no model, and reading it
   // whole took all the memory there was.
-  constexpr std::streamsize kLargestFile = 64 << 20;
-  std::string text(std::size_t(kLargestFile) + 1, '\0');
-  in.read(text.data(), kLargestFile + 1);
-  text.resize(std::size_t(in.gcount()));
-  if (std::streamsize(text.size()) > kLargestFile)
-    throw InputError{path, 0, 0, "", "the file is larger than 64 MB: not a model or section file"};
+  constexpr std::size_t kLargestFile = 64 << 20;
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, std::size_t(in.gcount()));
+    if (text.size() > kLargestFile)
+      throw InputError{path, 0, 0, "",
+                       "the file is larger than 64 MB: not a model or section file"};
+  }
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError{path, 0, 0, "", "the file is empty"};
   for (unsigned char c : text)
