@@ -165,7 +165,12 @@ class ModelReader {
     }
     if (n.IsScalar()) return {node_id(n, key)};
     if (!n.IsSequence() || n.size() == 0) in_.fail(n, key, "expected 'all' or a list of node ids");
-    for (const auto& e : n) ids.push_back(node_id(e, key));
+    for (const auto& e : n) {
+      const int id = node_id(e, key);
+      if (std::find(ids.begin(), ids.end(), id) != ids.end())
+        in_.fail(e, key, "node " + std::to_string(id) + " is listed twice");
+      ids.push_back(id);
+    }
     return ids;
   }
 
@@ -620,7 +625,8 @@ class ModelReader {
       dofs.fill(true);
       return dofs;
     }
-    if (!d.IsSequence()) in_.fail(d, key, "expected 'all' or a list of x, y, z, rx, ry, rz");
+    if (!d.IsSequence() || d.size() == 0)
+      in_.fail(d, key, "expected 'all' or a list of x, y, z, rx, ry, rz");
     const std::vector<std::string> names{"x", "y", "z", "rx", "ry", "rz"};
     for (const auto& n : d) dofs[std::size_t(index_of(n, key, names, "dof"))] = true;
     return dofs;
@@ -1094,6 +1100,7 @@ class ModelReader {
     const YAML::Node p = root_["parts"];
     if (!p) return;
     if (!p.IsMap()) in_.fail(p, "parts", "expected a map of part names to lists of element ids");
+    in_.reject_duplicate_keys(p, "parts");
     for (const auto& entry : p) {
       const std::string name = in_.string(entry.first, "parts");
       const std::string key = "parts." + name;
