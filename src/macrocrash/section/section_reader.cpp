@@ -210,6 +210,12 @@ material::Material read_material_map(const Reader& in, const YAML::Node& m, cons
       if (eps < 0) in.fail(p[0], key + ".curve", "plastic strain must not be negative");
       if (!mat.curve.empty() && eps <= mat.curve.back().first)
         in.fail(p[0], key + ".curve", "plastic strains must increase");
+      // At no plastic strain the curve is the yield stress: two different ones leave the
+      // material undefined (which does the beam yield at, which does the fold flow at?).
+      if (eps == 0 && std::abs(sig - mat.yield) > 0.05 * mat.yield)
+        in.fail(p[1], key + ".curve",
+                fmt::format("starts at {:g} MPa at no plastic strain, but yield is {:g} MPa",
+                            sig * 1e3, mat.yield * 1e3));
       mat.curve.emplace_back(eps, sig);
     }
   }
