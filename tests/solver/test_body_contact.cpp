@@ -403,5 +403,31 @@ TEST(BodyContact, ACrushedSkinReboundingOffAFiniteFloorLandsOnItAgain) {
               infinite.nodes().x[infinite.rigid_body_node(0)].z(), 1e-9);
 }
 
+TEST(BodyContact, ANodeOfAnotherBodyCountsInTheSkinsStepWithThatBodysMass) {
+  // A soft bar from a 1 kg rigid body's node to a heavy free node, 5 mm from an engine's sphere
+  // whose skin unloads at 10,000 kN/mm: the skin can press the light body, a spring between the
+  // two masses, omega^2 = k (1/M_engine + 1/M_light) = 10,001 /ms^2, so the step is at most
+  // 0.9 x 2 / omega = 0.0180 ms whatever the rest adds. The body's node was left out (only free
+  // nodes counted) and the bar's wave transit set the step, 0.068 ms.
+  const auto m = testing::model_from(
+      "materials: {soft: {E: 0.001 GPa, nu: 0.3, density: 1 kg/m^3, yield: 250 MPa}}\n"
+      "sections: {bar: {shape: solid_rectangle, width: 2, height: 2, material: soft}}\n"
+      "nodes: {1: [0, 0, 0], 2: [100, 0, 0], 10: [-46, 0, 0], 11: [-56, 0, 0]}\n"
+      "elements:\n"
+      "  - {type: beam, nodes: [1, 2], section: bar, plastic: false}\n"
+      "  - {type: mass, node: 2, mass: 100 kg}\n"
+      "rigid_bodies:\n"
+      "  - {name: light, nodes: [1], mass: 1 kg, inertia: [1e3, 1e3, 1e3]}\n"
+      "  - {name: engine, nodes: [10, 11], mass: 10000 kg, inertia: [1e9, 1e9, 1e9],\n"
+      "     contact: {sphere: {centre: [-46, 0, 0], radius: 40}, crush: [[0, 0], [0.01 mm, 100 "
+      "kN]], stiffness: 10000 kN/mm}}\n"
+      "control: {end_time: 15 ms}\n",
+      "skin_other_body");
+  const Simulation sim(m);
+  const double omega2 = 10000 * (1 / 10000.0 + 1 / 1.0);
+  std::printf("measured: dt %.5f ms\n", sim.dt());
+  EXPECT_LE(sim.dt(), (1 + 1e-6) * 0.9 * 2 / std::sqrt(omega2));
+}
+
 }  // namespace
 }  // namespace macrocrash

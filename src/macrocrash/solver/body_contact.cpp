@@ -155,13 +155,25 @@ bool Simulation::note_skin_neighbours() {
 
 bool Simulation::take_lighter_nodes(BodySkin& s, const ContactSegment& seg) const {
   bool lighter = false;
-  for (std::size_t node : {seg.a, seg.b})
-    // A node held in all three translations cannot be moved by the skin: a wall to it.
-    if (rigid_of_[node] < 0 && (fixed_[node] & 7) != 7 && nodes_.mass[node] > 0 &&
-        nodes_.mass[node] < s.lightest_near) {
-      s.lightest_near = nodes_.mass[node];
+  for (std::size_t node : {seg.a, seg.b}) {
+    // A node held in all three translations cannot be moved by the skin: a wall to it. A node
+    // of another rigid body moves with that body: its mass at the node is its centre's and its
+    // turning's, 1 / (1/M + r^2/I) (another body's skin is not this one's).
+    double mass = nodes_.mass[node];
+    if (rigid_of_[node] >= 0) {
+      const std::size_t k = rigid_[std::size_t(rigid_of_[node])].master;
+      if (k == s.master) continue;
+      const double I = detail::least_positive(nodes_.inertia[k]);
+      const double r = (nodes_.x[node] - nodes_.x[k]).norm();
+      mass = 1 / (1 / nodes_.mass[k] + (I > 0 ? r * r / I : 0.0));
+    } else if ((fixed_[node] & 7) == 7) {
+      continue;
+    }
+    if (mass > 0 && mass < s.lightest_near) {
+      s.lightest_near = mass;
       lighter = true;
     }
+  }
   return lighter;
 }
 
