@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <limits>
 #include <set>
-#include <tuple>
 
 #include "macrocrash/core/yaml_input.hpp"
 #include "macrocrash/model/beam_section.hpp"
@@ -122,13 +121,16 @@ class ModelReader {
     // Far beyond anything in a crash model, and large enough to overflow what the run computes
     // from it (a barrier at 1e300 mm overflowed its cell indices; a velocity of 1e300 m/s its
     // kinetic energy).
-    const double bound = plausible_bound(d);
-    for (int k = 0; k < 3; ++k)
-      if (std::abs(v[k]) > bound)
-        in_.fail(n[std::size_t(k)], key,
-                 fmt::format("'{}' is implausibly large (above {:g} {})",
-                             n[std::size_t(k)].Scalar(), bound, u::internal_unit_name(d)));
+    for (int k = 0; k < 3; ++k) check_plausible(v[k], n[std::size_t(k)], key, d);
     return v;
+  }
+
+  void check_plausible(double value, const YAML::Node& n, const std::string& key,
+                       u::Dimension d) const {
+    if (std::abs(value) > plausible_bound(d))
+      in_.fail(n, key,
+               fmt::format("'{}' is implausibly large (above {:g} {})", n.Scalar(),
+                           plausible_bound(d), u::internal_unit_name(d)));
   }
 
   static double plausible_bound(u::Dimension d) {
@@ -187,11 +189,8 @@ class ModelReader {
     for (const auto& p : n) {
       if (!p.IsSequence() || p.size() != 2) in_.fail(p, key, "expected a pair [x, y]");
       const double x = in_.quantity(p[0], key, dx), y = in_.quantity(p[1], key, dy);
-      for (const auto& [value, node, d] : {std::tuple{x, p[0], dx}, std::tuple{y, p[1], dy}})
-        if (std::abs(value) > plausible_bound(d))
-          in_.fail(node, key,
-                   fmt::format("'{}' is implausibly large (above {:g} {})", node.Scalar(),
-                               plausible_bound(d), u::internal_unit_name(d)));
+      check_plausible(x, p[0], key, dx);
+      check_plausible(y, p[1], key, dy);
       if (x_non_negative && x < 0) in_.fail(p[0], key, "must not be negative");
       if (!c.x.empty() && x <= c.x.back()) in_.fail(p[0], key, "x values must increase");
       c.x.push_back(x);
@@ -293,9 +292,7 @@ class ModelReader {
       const int id = in_.integer(kv.first, "nodes", 1, 1 << 29);
       const std::string key = "nodes." + std::to_string(id);
       if (model_.nodes.count(id)) in_.fail(kv.first, key, "duplicate node id");
-      const Vec3 x = vec3(kv.second, key, u::kLength);
-      if (x.cwiseAbs().maxCoeff() > kMaxCoordinate)
-        in_.fail(kv.second, key, "coordinate is implausibly large (above 10 km)");
+      const Vec3 x = vec3(kv.second, key, u::kLength);  // within 10 km (plausible_bound)
       model_.nodes[id] = x;
       model_.node_sources[id] = source(kv.first, key);
     }

@@ -141,7 +141,6 @@ solver::Energies HistoryRecorder::record(const solver::Simulation& sim) {
   for (const auto& b : sim.barriers()) row.push_back(b.record().force);
   std::vector<double> impulses;
   for (const auto& w : sim.walls()) impulses.push_back(w.impulse);
-  wall_impulses_.push_back(std::move(impulses));
   for (const auto& p : parts_) row.push_back(part_internal_energy(p));
   for (std::size_t k = 0; k < sim.rigid_body_count(); ++k) {
     const std::size_t n = sim.rigid_body_node(k);
@@ -153,16 +152,15 @@ solver::Energies HistoryRecorder::record(const solver::Simulation& sim) {
   // A value that is no longer finite (an overflow: a load of 1e300 kN on a 1 kg mass) stops the
   // run as unstable before it reaches the outputs, which hold the rows up to the last finite one.
   for (std::size_t k = 0; k < row.size(); ++k)
-    if (!std::isfinite(row[k])) {
-      wall_impulses_.pop_back();
+    if (!std::isfinite(row[k]))
       throw solver::UnstableRun{fmt::format(
           "unstable at t = {:.6g} ms: {} is not finite (an overflow: a load, mass or velocity "
           "far out of range, or a runaway), fastest {}",
           sim.time(), k < header_.size() ? header_[k] : std::string("a history value"),
           sim.fastest_node())};
-    }
   max_error_ = std::max(max_error_, e.balance_error);
   rows_.push_back(std::move(row));
+  wall_impulses_.push_back(std::move(impulses));
   crash_.record(sim);
   return e;
 }

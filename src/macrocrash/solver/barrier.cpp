@@ -684,16 +684,21 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
     std::vector<char> applies(n_user, spec.nodes.empty() ? 1 : 0);
     for (int id : spec.nodes) applies[std::size_t(node_index(id))] = 1;
     const double front = spec.bumper ? spec.bumper->depth : 0.0;
+    // Whether a point reaching `reach` beyond it along -normal is already inside the block's
+    // volume, and how deep: what is would be thrown out with energy nothing gave.
+    auto inside = [&](const Vec3& x, double reach) {
+      const auto [a, b, behind] = barrier.face_coordinates(x);
+      const double depth = behind + reach + front;
+      return std::pair{depth > 1e-6 && std::abs(a) < 0.5 * spec.block.width &&
+                           std::abs(b) < 0.5 * spec.block.height && behind < spec.block.depth,
+                       depth};
+    };
     for (std::size_t i = 0; i < n_user; ++i) {
       if (!applies[i] || !active_[i] || footprint[i].empty()) continue;
       double reach =
           footprint[i].reach_points.empty() ? 0.0 : -std::numeric_limits<double>::infinity();
       for (const Vec3& p : footprint[i].reach_points) reach = std::max(reach, -p.dot(spec.normal));
-      // A node already inside the block's volume would be thrown out with energy nothing gave.
-      const auto [a, b, behind] = barrier.face_coordinates(nodes_.x[i]);
-      const double depth = behind + reach + front;
-      if (depth > 1e-6 && std::abs(a) < 0.5 * spec.block.width &&
-          std::abs(b) < 0.5 * spec.block.height && behind < spec.block.depth)
+      if (const auto [hit, depth] = inside(nodes_.x[i], reach); hit)
         throw error_at(
             spec.source,
             fmt::format("node {} starts {:.4g} mm inside barrier '{}'{}: move it onto "
@@ -707,38 +712,24 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
       if (!c) continue;
       const std::size_t k = rigid_[r].master;
       FootprintSource body;
-      if (c->sphere) {
-        body.spheres.emplace_back(c->centre - nodes_.x[k], c->radius);
-      } else {
-        std::vector<Vec3> corners;
-        for (const Vec3& p : box_corners(c->centre, c->axes, c->half_sizes))
-          corners.push_back(p - nodes_.x[k]);
-        body.reach_points = corners;
-        body.solids.push_back(std::move(corners));
-      }
       // As a node's: a box or sphere already inside the block's volume is refused, judged at
       // its corners (the sphere's nearest point) and, for a box that spans the face, at its
-      // centre with its reach.
-      auto inside = [&](const Vec3& x, double reach) {
-        const auto [a, b, behind] = barrier.face_coordinates(x);
-        const double depth = behind + reach + front;
-        return std::pair{depth > 1e-6 && std::abs(a) < 0.5 * spec.block.width &&
-                             std::abs(b) < 0.5 * spec.block.height && behind < spec.block.depth,
-                         depth};
-      };
+      // centre with the reach of its corners from it.
       std::pair<bool, double> found{false, 0.0};
-      for (const Vec3& p : body.reach_points) {
-        if (const auto at = inside(nodes_.x[k] + p, 0.0); at.first && at.second > found.second)
-          found = at;
-      }
-      for (const auto& [centre, radius] : body.spheres)
-        if (const auto at = inside(nodes_.x[k] + centre, radius); at.first) found = at;
-      if (!found.first && !c->sphere) {
-        // The box's own centre, with the reach of its corners from it.
+      if (c->sphere) {
+        body.spheres.emplace_back(c->centre - nodes_.x[k], c->radius);
+        found = inside(c->centre, c->radius);
+      } else {
+        std::vector<Vec3> corners;
         double from_centre = -std::numeric_limits<double>::infinity();
-        for (const Vec3& p : box_corners(c->centre, c->axes, c->half_sizes))
+        for (const Vec3& p : box_corners(c->centre, c->axes, c->half_sizes)) {
+          corners.push_back(p - nodes_.x[k]);
           from_centre = std::max(from_centre, -(p - c->centre).dot(spec.normal));
-        found = inside(c->centre, from_centre);
+          if (const auto at = inside(p, 0.0); at.first && at.second > found.second) found = at;
+        }
+        if (!found.first) found = inside(c->centre, from_centre);
+        body.reach_points = corners;
+        body.solids.push_back(std::move(corners));
       }
       if (found.first)
         throw error_at(

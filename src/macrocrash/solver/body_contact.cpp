@@ -4,6 +4,7 @@
 #include "macrocrash/solver/body_contact.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -220,23 +221,26 @@ void Simulation::body_contact() {
       const bool finite = wall.width > 0 && time_ > 0;
       const double travel = 1.0 + dt_ * box.surface_speed;
       unsigned covered = 0, in_front = 0;  // bit k: point k
+      std::array<double, 8> penetration{};
       double deepest = -std::numeric_limits<double>::infinity();
+      std::size_t deepest_point = 0;
       for (std::size_t k = 0; k < points.size(); ++k) {
         if (!walls_[w].covers(points[k], time_)) continue;
         const unsigned bit = 1u << k;
         in_front |= bit;
-        const double depth = (plane - points[k]).dot(wall.normal);
-        const double penetration = depth + (s.sphere ? s.radius : 0.0);
-        if (finite && !(contact.in_front & bit) && penetration > travel) contact.beside |= bit;
-        if (penetration <= 0) contact.beside &= ~bit;
+        penetration[k] = (plane - points[k]).dot(wall.normal) + (s.sphere ? s.radius : 0.0);
+        if (finite && !(contact.in_front & bit) && penetration[k] > travel) contact.beside |= bit;
+        if (penetration[k] <= 0) contact.beside &= ~bit;
         if (contact.beside & bit) continue;
         covered |= bit;
-        deepest = std::max(deepest, depth);
+        if (penetration[k] > deepest) {
+          deepest = penetration[k];
+          deepest_point = k;
+        }
       }
       contact.beside &= in_front;
       contact.in_front = in_front;
       if (!std::isfinite(deepest)) continue;  // off a finite wall's edge
-      if (s.sphere) deepest += s.radius;
       if (deepest <= 0 && s.walls[w].deepest == 0) continue;
       const double f = s.walls[w].force(s.crush, s.stiffness, deepest);
       s.record.max_crush = std::max(s.record.max_crush, deepest);
@@ -249,24 +253,12 @@ void Simulation::body_contact() {
       Vec3 at = Vec3::Zero();
       double weight = 0;
       for (std::size_t k = 0; k < points.size(); ++k)
-        if (covered >> k & 1u) {
-          const double depth = (plane - points[k]).dot(wall.normal) + (s.sphere ? s.radius : 0.0);
-          if (depth <= 0) continue;
-          at += depth * points[k];
-          weight += depth;
+        if ((covered >> k & 1u) && penetration[k] > 0) {
+          at += penetration[k] * points[k];
+          weight += penetration[k];
         }
       // (Round-off can leave a force with no point in: it acts at the deepest, as it is.)
-      if (!(weight > 0)) {
-        for (std::size_t k = 0; k < points.size(); ++k)
-          if ((covered >> k & 1u) &&
-              (plane - points[k]).dot(wall.normal) + (s.sphere ? s.radius : 0.0) >=
-                  deepest - 1e-12) {
-            at = points[k];
-            weight = 1;
-            break;
-          }
-      }
-      at /= weight;
+      at = weight > 0 ? Vec3(at / weight) : points[deepest_point];
       if (s.sphere) at -= s.radius * wall.normal;
       push_contact(k, at, f * wall.normal);
       if (wall.friction > 0) skin_friction(k, at, wall, f);
