@@ -1239,7 +1239,14 @@ double Simulation::stable_step(std::vector<ElementStep>* per_element, double glo
   };
   std::vector<double> total(6 * n, 0.0);
   // Each element reduced once for both passes (the step is recomputed as elements shorten).
+  // Reserved: a Reduced holds three fixed-size matrices (3 kB), and regrowing the vector
+  // copied them over and over (two thirds of the recomputations' time in the car).
   std::vector<Reduced> reduced;
+  {
+    std::size_t count = 0;
+    for (const auto& g : groups_) count += g->size();
+    reduced.reserve(count);
+  }
   bool damped = false;
   for (const auto& g : groups_)
     for (std::size_t e = 0; e < g->size(); ++e) {

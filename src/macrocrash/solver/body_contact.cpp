@@ -195,10 +195,29 @@ void Simulation::body_contact() {
   // Each segment's bounding box and closing speed once per step, not once per skin: the broad
   // phase below tests every segment against every box, and most are far from all of them.
   segment_reach_.resize(segments_.size());
-  for (std::size_t g = 0; g < segments_.size(); ++g) segment_reach_[g] = segment_reach(g);
+  double fastest_segment = 0;  // the largest sum of a segment's two node speeds
+  for (std::size_t g = 0; g < segments_.size(); ++g) {
+    segment_reach_[g] = segment_reach(g);
+    fastest_segment = std::max(fastest_segment, segment_reach_[g].speed);
+  }
   for (BodySkin& s : skins_) {
     const std::size_t k = s.master;
     const SkinBox box = skin_box(s);
+    // The last drift moved every point of the box by at most dt times its surface speed and
+    // every segment's bounding box by at most dt times its nodes' speeds (the velocities it
+    // drifted with are today's; 1.25 covers a rotation's arc against its chord).
+    constexpr double kTravelSafety = 1.25, kNearSlack = 20.0;  // -, mm
+    if (s.near_slack >= 0)
+      s.near_slack -= kTravelSafety * dt_prev_ * (box.surface_speed + fastest_segment);
+    const double widest_margin = skin_margin(box, fastest_segment);
+    if (s.near_slack < 0 || widest_margin > s.near_margin) {
+      s.near_margin = 2 * widest_margin;
+      s.near_slack = kNearSlack;
+      s.near.clear();
+      for (const std::size_t g : s.segments)
+        if (!box.apart(segment_reach_[g], segments_[g].radius + s.near_margin + s.near_slack))
+          s.near.push_back(g);
+    }
     const Vec3& centre = box.centre;
     const Mat3& A = box.axes;
     // The box's corners, or the sphere's centre.
@@ -274,7 +293,7 @@ void Simulation::body_contact() {
     depth_sum_.assign(s.members.size(), 0.0);
     const double spacing =
         0.5 * (s.sphere ? s.radius : std::min({s.half[0], s.half[1], s.half[2]}));
-    for (const std::size_t g : s.segments) {
+    for (const std::size_t g : s.near) {
       const ContactSegment& seg = segments_[g];
       const SegmentReach& reach = segment_reach_[g];
       // A lighter node coming near shortens the step before it can touch (skin_frequency).

@@ -47,6 +47,13 @@ struct BodySkin {
   // The lightest free node of a member that has come within kSkinApproach of the box (or
   // sphere): the skin's stiffness on it bounds the step (derivations §16, "Stable step").
   double lightest_near = std::numeric_limits<double>::infinity();
+  // The segments near it (a Verlet list: Verlet, Phys. Rev. 159 (1967) 98): those within the
+  // approach margin `near_margin` plus `near_slack` of its box when the list was made. Until
+  // the box and the segments have together moved `near_slack`, or the approach margin has
+  // outgrown `near_margin`, no other segment can reach the margin, and the broad phase looks
+  // at these alone (the car's bodies tested every segment of the car every step).
+  std::vector<std::size_t> near;
+  double near_slack = -1, near_margin = 0;  // mm; a negative slack: make the list again
   BodySkinRecord record;
 };
 
