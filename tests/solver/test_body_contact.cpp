@@ -332,8 +332,8 @@ TEST(BodyContact, ABoxSlidingOnAFloorWithFrictionStopsWhereCoulombSays) {
 }
 
 TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
-  // The box's face (y = -10 to 70) pressing a straight 600 mm beam 0.142 mm deep: the member's
-  // force, the crush curve there (1.4214 kN), lands on the beam's nodes with its resultant under
+  // The box's face (y = -10 to 70) pressing a straight 600 mm beam 0.2 mm deep: the member's
+  // force, the crush curve there (2 kN), lands on the beam's nodes with its resultant under
   // the box's centre, y = 30, whether the member is 2, 3 or 6 elements. The samples fall every
   // 20 mm from the member's end in all three (half the box's half size), six of them pressed,
   // at y = -20 ... 80; what differs is the nodes between elements: at y = 0 for 2 and 6
@@ -350,7 +350,7 @@ TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
             ", plastic: false}]\n"
             "rigid_bodies:\n"
             "  - {name: engine, nodes: [10, 11], mass: 20 kg, inertia: [1e5, 1e5, 1e5],\n"
-            "     contact: {box: {centre: [54, 30, 0], half_sizes: [40, 40, 40]}, crush: [[0, "
+            "     contact: {box: {centre: [49.8, 30, 0], half_sizes: [40, 40, 40]}, crush: [[0, "
             "0], [10 mm, 100 kN]]}}\n"
             "control: {end_time: 1}\n",
         "share_" + std::to_string(n));
@@ -362,11 +362,81 @@ TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
       total += sim.nodes().f[i].x();
       moment += sim.nodes().f[i].x() * sim.nodes().x[i].y();
     }
-    const double penetration = 10 * std::sqrt(2.0) - 14;  // the section's corner past the face
+    const double penetration = 10 - 9.8;  // the section's face past the box's
     std::printf("measured: %d elements: %.4f kN at y = %.4f mm\n", n, total, moment / total);
     EXPECT_NEAR(total, -10 * penetration, 1e-9);
     EXPECT_NEAR(moment / total, 30, 1e-9);
   }
+}
+
+TEST(BodyContact, AMemberIsThePrismOfItsSectionWithFlatEnds) {
+  // A 20 x 20 mm bar whose centre line is 45 mm from the centre of a box of half size 40:
+  // lying across the box's x face, its side is 40 + 10 - 45 = 5 mm into the face (the crush
+  // curve there: 50 kN); pointing at it, its end is a flat section 5 mm in front of the face
+  // and does not touch. A sphere of the outline's radius (10 sqrt 2) swept along the bar gave
+  // it 9.1 mm and 91.4 kN across, and its end a cap 9.1 mm into the face, 91.4 kN on a bar
+  // that is not there.
+  struct Case {
+    const char* nodes;
+    double expected;  // kN, along x on the bar
+  };
+  for (const Case& c : {Case{"1: [45, -300, 0], 2: [45, 300, 0]", 50.0},
+                        Case{"1: [45, 0, 0], 2: [645, 0, 0]", 0.0}}) {
+    const auto m = testing::model_from(
+        std::string("materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 "
+                    "MPa}}\n"
+                    "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: "
+                    "steel}}\n"
+                    "nodes: {") +
+            c.nodes +
+            ", 10: [-10, 0, 0], 11: [10, 0, 0]}\n"
+            "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: 4, plastic: "
+            "false}]\n"
+            "rigid_bodies:\n"
+            "  - {name: engine, nodes: [10, 11], mass: 20 kg, inertia: [1e5, 1e5, 1e5],\n"
+            "     contact: {box: {centre: [0, 0, 0], half_sizes: [40, 40, 40]}, crush: [[0, 0], "
+            "[10 mm, 100 kN]]}}\n"
+            "control: {end_time: 1}\n",
+        "flat_end");
+    Simulation sim(m);
+    sim.compute();
+    double on_bar = 0;
+    for (std::size_t i = 0; i < sim.nodes().size(); ++i)
+      if (i != sim.rigid_body_node(0)) on_bar += sim.nodes().f[i].x();
+    std::printf("measured: bar %s: %.4f kN\n", c.nodes, on_bar);
+    EXPECT_NEAR(on_bar, c.expected, 1e-9);
+  }
+}
+
+TEST(BodyContact, AMemberDeepInABoxIsPushedOutThroughTheFaceItCameIn) {
+  // A 1,000 kg body at 1 m/s whose box, 40 mm wide across its path (half size 20 along y),
+  // meets a fixed 20 x 20 mm bar across its path: the skin (1 kN at 10 mm, 10 kN at 100 mm)
+  // takes the 500 J in 5 + u + u^2 / 20 = 500, u = 90, 100 mm deep. Once the bar's centre
+  // line was 20 mm into the box it was nearer the box's side faces than its front: pushed out
+  // sideways from 30 mm, the skin unloaded and the body went through the bar.
+  const auto m = testing::model_from(
+      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+      "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
+      "nodes: {1: [0, 0, -150], 2: [0, 0, 150], 10: [101, 0, 0], 11: [121, 0, 0]}\n"
+      "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false}]\n"
+      "fixed: [{nodes: [1, 2], dofs: [x, y, z, rx, ry, rz]}]\n"
+      "rigid_bodies:\n"
+      "  - {name: sled, nodes: [10, 11], mass: 1000 kg, inertia: [1e9, 1e9, 1e9],\n"
+      "     contact: {box: {centre: [111, 0, 0], half_sizes: [100, 20, 200]},\n"
+      "               crush: [[0, 0], [10 mm, 1 kN], [100 mm, 10 kN]]}}\n"
+      "initial_velocity: [{nodes: [10, 11], velocity: [-1 m/s, 0, 0]}]\n"
+      "control: {end_time: 300}\n",
+      "deep_member");
+  Simulation sim(m);
+  const double worst = testing::run_to(sim, 300);
+  const std::size_t k = sim.rigid_body_node(0);
+  const double crush = sim.body_skins()[0].record.max_crush;
+  std::printf("measured: deepest %.3f mm, body at x = %.2f, v = %.4f m/s, y = %.2e mm\n", crush,
+              sim.nodes().x[k].x(), sim.nodes().v[k].x(), sim.nodes().x[k].y());
+  EXPECT_NEAR(crush, 100, 0.5);
+  EXPECT_GT(sim.nodes().v[k].x(), 0);  // rebounding, not through
+  EXPECT_NEAR(sim.nodes().x[k].y(), 0, 1e-6);
+  EXPECT_LT(worst, 0.01);
 }
 
 TEST(BodyContact, ACrushedSkinReboundingOffAFiniteFloorLandsOnItAgain) {

@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 
+#include "macrocrash/solver/barrier.hpp"
 #include "macrocrash/solver/simulation.hpp"
 #include "macrocrash/solver/simulation_internal.hpp"
 
@@ -40,12 +41,16 @@ void Simulation::assemble_body_contacts(const model::Model& m) {
     for (std::size_t e = 0; e < g->size(); ++e) {
       const model::ElementSpec& es = *spec_of.at(g->ids[e]);
       double radius = 0;
-      for (const auto& [y, z] : m.sections[std::size_t(es.section)].outline)
-        radius = std::max(radius, std::hypot(y, z));
+      const auto& outline = m.sections[std::size_t(es.section)].outline;
+      for (const auto& [y, z] : outline) radius = std::max(radius, std::hypot(y, z));
       const long key = es.member >= 0 ? es.member : -1 - long(es.id);
       const auto [it, added] = member_of.emplace(key, member_of.size());
-      segments_.push_back(
-          {g->interfaces[2 * e].node, g->interfaces[2 * e + 1].node, radius, it->second});
+      const Interface& ia = g->interfaces[2 * e];
+      FacePolygon hull = convex_hull({outline.begin(), outline.end()});
+      if (hull.empty()) hull.assign(outline.begin(), outline.end());  // a flat outline
+      const Interface& ib = g->interfaces[2 * e + 1];
+      segments_.push_back({ia.node, ib.node, radius, it->second, std::move(hull),
+                           std::array<Mat3, 2>{ia.frame, ib.frame}});
     }
   }
   for (std::size_t r = 0; r < m.rigid_bodies.size(); ++r) {
@@ -321,6 +326,27 @@ void Simulation::body_contact() {
         t1 = std::min(t1, tb);
       }
       if (t0 > t1) continue;
+      // The member is the prism of its section along the segment, with flat ends: along a
+      // direction its section reaches as far as its outline does (ContactSegment::reach). A
+      // sphere of the outline's radius swept along it put a cap of that radius on each end and
+      // the radius all round: a sill ending 110 mm behind a wheel's box started 49 mm inside
+      // it, and a hinge pillar 120 mm deep reached 78 mm towards the wheel instead of 60.
+      // At a sample, the reach is that of the two end sections weighted as the sample's place
+      // between them (node a's alone bent a symmetric member asymmetrically).
+      const Mat3& Ra = nodes_.R[seg.a];
+      const Mat3& Rb = nodes_.R[seg.b];
+      auto reach_at = [&](double t, const Vec3& e) {
+        return (1 - t) * seg.reach(0, Ra, e) + t * seg.reach(1, Rb, e);
+      };
+      // Per end, towards a face with outward normal +A_i (index 0) and -A_i (index 1).
+      std::array<std::array<Vec3, 2>, 2> box_reach{};
+      if (!s.sphere)
+        for (int end = 0; end < 2; ++end)
+          for (int i = 0; i < 3; ++i) {
+            const Mat3& R = end == 0 ? Ra : Rb;
+            box_reach[std::size_t(end)][0][i] = seg.reach(end, R, -A.col(i));
+            box_reach[std::size_t(end)][1][i] = seg.reach(end, R, A.col(i));
+          }
       const int n = std::clamp(int(std::ceil(L / spacing)), 1, 64);
       const int first = std::max(0, int(std::ceil(t0 * n - 1e-9)));
       const int last = std::min(n, int(std::floor(t1 * n + 1e-9)));
@@ -329,32 +355,58 @@ void Simulation::body_contact() {
         const Vec3 p = xa + t * d;
         double depth;
         Vec3 normal;
+        int face = -1;
         if (s.sphere) {
           const Vec3 r = p - centre;
           const double dist = r.norm();
-          depth = s.radius + seg.radius - dist;
           normal = dist > 0 ? Vec3(r / dist) : Vec3(A.col(0));
+          depth = s.radius + reach_at(t, -normal) - dist;
         } else {
           const Vec3 q = A.transpose() * (p - centre);
-          depth = std::numeric_limits<double>::infinity();
+          auto reach_towards = [&](int i, std::size_t side) {
+            return (1 - t) * box_reach[0][side][std::size_t(i)] +
+                   t * box_reach[1][side][std::size_t(i)];
+          };
+          // A member already in is pushed back out through the face it came in by, however
+          // deep it has gone, where it is within the box's other two extents. (Through the face
+          // nearest it instead, a hinge pillar pushed 60 mm into a wheel's 200 mm wide box was
+          // nearer its side face than its rear: it was pushed sideways, from less deep, the
+          // skin unloaded, and the wheel swallowed the pillar and the sill's end.)
           int axis = 0;
-          for (int i = 0; i < 3; ++i) {
-            const double di = s.half[i] + seg.radius - std::abs(q[i]);
-            if (di < depth) {
-              depth = di;
-              axis = i;
-            }
+          std::size_t side = 0;
+          const int came_in = s.members[seg.member].face;
+          if (came_in >= 0) {
+            axis = came_in / 2;
+            side = std::size_t(came_in % 2);
+          } else {
+            // Out through the face nearest the centre line, as far as the section reaches past
+            // it. (The face nearest the section instead would push a member lying through the
+            // box out along its own length near the box's sides, where the section's reach
+            // along the member is nothing: a bar across a face pressed at 29.5 kN, not 41.4.)
+            for (int i = 1; i < 3; ++i)
+              if (s.half[i] - std::abs(q[i]) < s.half[axis] - std::abs(q[axis])) axis = i;
+            side = q[axis] >= 0 ? 0 : 1;
           }
-          normal = (q[axis] >= 0 ? 1.0 : -1.0) * A.col(axis);
+          face = 2 * axis + int(side);
+          const double sign = side == 0 ? 1.0 : -1.0;
+          depth = s.half[axis] + reach_towards(axis, side) - sign * q[axis];
+          if (came_in >= 0)
+            for (int i = 0; i < 3; ++i) {
+              if (i == axis) continue;
+              const double beside =
+                  s.half[i] + reach_towards(i, q[i] >= 0 ? 0 : 1) - std::abs(q[i]);
+              if (beside <= 0) depth = std::min(depth, beside);  // out past a side: not inside
+            }
+          normal = sign * A.col(axis);
         }
         Deepest& best = deepest[seg.member];
-        if (depth > best.depth) best = {depth, g, t, normal};
+        if (depth > best.depth) best = {depth, g, t, normal, 0.0, face};
         if (depth > 0) {
           // Each sample stands for its piece of the segment, half a piece at the segment's ends:
           // a node between two elements of a member is sampled by both, once in all, so the
           // share does not depend on how the member is divided.
           const double weight = depth * (j == 0 || j == n ? 0.5 : 1.0) * L / n;
-          inside_.push_back({depth, g, t, normal, weight});
+          inside_.push_back({depth, g, t, normal, weight, face});
           depth_sum_[seg.member] += weight;
         }
       }
@@ -366,6 +418,7 @@ void Simulation::body_contact() {
     force.assign(s.members.size(), 0.0);
     for (std::size_t mbr = 0; mbr < s.members.size(); ++mbr) {
       const Deepest& best = deepest[mbr];
+      if (!s.sphere) s.members[mbr].face = best.depth > 0 ? best.face : -1;
       if (best.depth <= 0 && s.members[mbr].deepest == 0) continue;
       force[mbr] = s.members[mbr].force(s.crush, s.stiffness, std::max(best.depth, 0.0));
       s.record.max_crush = std::max(s.record.max_crush, best.depth);

@@ -4,6 +4,8 @@
 // cross member). Barriers meet the box through its footprint (barrier.hpp).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <limits>
 #include <string>
 #include <vector>
@@ -20,6 +22,9 @@ struct SkinContact {
   // A wall's, bit k for the box's corner k: in front of its rectangle last step; gone round its
   // edge (beside it, not on it).
   unsigned in_front = 0, beside = 0;
+  // A member's, in a box: the face it came in through (2 axis + 0 for the face whose outward
+  // normal is +axis, 1 for -axis), kept until no part of it is inside; -1 while it is out.
+  int face = -1;
   double force(const Curve& crush, double stiffness, double penetration);
 };
 
@@ -71,6 +76,19 @@ struct ContactSegment {
   std::size_t a = 0, b = 0;
   double radius = 0;
   std::size_t member = 0;
+  // The section's outline hull (local y, z) and its axes in nodes a's and b's frames: how far
+  // the section reaches along a direction (reach), which the radius only bounds.
+  std::vector<std::array<double, 2>> hull;
+  std::array<Mat3, 2> frame{Mat3::Identity(), Mat3::Identity()};
+  // The section's reach from the centre line along the global direction e at end `end`, that
+  // end's node triad being R: the support function of its outline hull in the section's plane
+  // (a component of e along the member reaches nothing: the member's ends are flat).
+  double reach(int end, const Mat3& R, const Vec3& e) const {
+    const Vec3 local = (R * frame[std::size_t(end)]).transpose() * e;
+    double h = 0;
+    for (const auto& [y, z] : hull) h = std::max(h, y * local.y() + z * local.z());
+    return h;
+  }
 };
 
 // A segment's bounding box and the sum of its two nodes' speeds, this step.
@@ -87,6 +105,7 @@ struct SamplePoint {
   double t = 0;
   Vec3 normal = Vec3::Zero();
   double weight = 0;  // its share of the member's force: depth times the length it stands for
+  int face = -1;      // in a box: the face it is pushed out through (SkinContact::face)
 };
 
 }  // namespace macrocrash::solver
