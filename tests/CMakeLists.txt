@@ -4,6 +4,7 @@ add_executable(macrocrash_tests
   core/test_cfc_filter.cpp
   core/test_occupant_load.cpp
   core/test_units.cpp
+  core/test_rotation.cpp
   core/test_svg_plot.cpp
   core/test_report.cpp
   section/test_superfolding.cpp

@@ -20,6 +20,7 @@ namespace {
 
 using solver::CrushLayer;
 using solver::Simulation;
+using solver::Vec3;
 
 CrushLayer layer(double depth, double plateau, double modulus, double strain_d, double modulus_d) {
   model::BarrierLayer l;

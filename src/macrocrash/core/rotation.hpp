@@ -18,20 +18,24 @@ inline Mat3 skew(const Vec3& v) {
   return s;
 }
 
-// exp(skew(theta)) by Rodrigues' formula; series near zero keep full precision.
+// exp(skew(theta)) by Rodrigues' formula. Below 0.05 rad (a node's turn in a step, nearly
+// always) sin(a)/a and (1 - cos a)/a^2 by their series to a^8, whose next terms (a^10/11! and
+// a^10/12!) are below 3e-21: exact to round-off without the trigonometric functions; and
+// skew(theta)^2 as theta theta^T - a^2 I.
 inline Mat3 exp_map(const Vec3& theta) {
   const double a2 = theta.squaredNorm();
-  const double a = std::sqrt(a2);
   double s, c;  // sin(a)/a and (1-cos a)/a^2
-  if (a < 1e-4) {
-    s = 1 - a2 / 6;
-    c = 0.5 - a2 / 24;
+  if (a2 < 0.05 * 0.05) {
+    s = 1 - a2 / 6 * (1 - a2 / 20 * (1 - a2 / 42 * (1 - a2 / 72)));
+    c = 0.5 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56 * (1 - a2 / 90))));
   } else {
+    const double a = std::sqrt(a2);
     s = std::sin(a) / a;
     c = (1 - std::cos(a)) / a2;
   }
-  const Mat3 k = skew(theta);
-  return Mat3::Identity() + s * k + c * k * k;
+  Mat3 R = s * skew(theta) + c * (theta * theta.transpose());
+  R.diagonal().array() += 1 - c * a2;
+  return R;
 }
 
 // The rotation vector theta with exp_map(theta) == R, |theta| <= pi.

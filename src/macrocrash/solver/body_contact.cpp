@@ -3,6 +3,8 @@
 // and members. Mechanics and checks: docs/derivations.md §16.
 #include "macrocrash/solver/body_contact.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -331,22 +333,15 @@ void Simulation::body_contact() {
       // sphere of the outline's radius swept along it put a cap of that radius on each end and
       // the radius all round: a sill ending 110 mm behind a wheel's box started 49 mm inside
       // it, and a hinge pillar 120 mm deep reached 78 mm towards the wheel instead of 60.
-      // At a sample, the reach is that of the two end sections weighted as the sample's place
-      // between them (node a's alone bent a symmetric member asymmetrically).
-      const Mat3& Ra = nodes_.R[seg.a];
-      const Mat3& Rb = nodes_.R[seg.b];
-      auto reach_at = [&](double t, const Vec3& e) {
-        return (1 - t) * seg.reach(0, Ra, e) + t * seg.reach(1, Rb, e);
-      };
-      // Per end, towards a face with outward normal +A_i (index 0) and -A_i (index 1).
-      std::array<std::array<Vec3, 2>, 2> box_reach{};
-      if (!s.sphere)
-        for (int end = 0; end < 2; ++end)
-          for (int i = 0; i < 3; ++i) {
-            const Mat3& R = end == 0 ? Ra : Rb;
-            box_reach[std::size_t(end)][0][i] = seg.reach(end, R, -A.col(i));
-            box_reach[std::size_t(end)][1][i] = seg.reach(end, R, A.col(i));
-          }
+      const std::array<Vec3, 2> section = seg.section_axes(nodes_.R[seg.a], nodes_.R[seg.b]);
+      // Towards the box's centre from a face with outward normal +A_i (first) and -A_i.
+      std::array<Vec3, 2> box_reach{};
+      if (!s.sphere) {
+        Eigen::Matrix<double, 3, 6> directions;
+        directions << -A, A;
+        const Eigen::Matrix<double, 6, 1> r = seg.reach<6>(section, directions);
+        box_reach = {r.head<3>(), r.tail<3>()};
+      }
       const int n = std::clamp(int(std::ceil(L / spacing)), 1, 64);
       const int first = std::max(0, int(std::ceil(t0 * n - 1e-9)));
       const int last = std::min(n, int(std::floor(t1 * n + 1e-9)));
@@ -360,13 +355,10 @@ void Simulation::body_contact() {
           const Vec3 r = p - centre;
           const double dist = r.norm();
           normal = dist > 0 ? Vec3(r / dist) : Vec3(A.col(0));
-          depth = s.radius + reach_at(t, -normal) - dist;
+          depth = s.radius + seg.reach<1>(section, -normal)(0) - dist;
         } else {
           const Vec3 q = A.transpose() * (p - centre);
-          auto reach_towards = [&](int i, std::size_t side) {
-            return (1 - t) * box_reach[0][side][std::size_t(i)] +
-                   t * box_reach[1][side][std::size_t(i)];
-          };
+          auto reach_towards = [&](int i, std::size_t side) { return box_reach[side][i]; };
           // A member already in is pushed back out through the face it came in by, however
           // deep it has gone, where it is within the box's other two extents. (Through the face
           // nearest it instead, a hinge pillar pushed 60 mm into a wheel's 200 mm wide box was
@@ -424,6 +416,8 @@ void Simulation::body_contact() {
       s.record.max_crush = std::max(s.record.max_crush, best.depth);
       if (best.depth > 0) s.record.peak = std::max(s.record.peak, force[mbr]);
     }
+    // The body takes the samples' forces as one resultant about its centre.
+    Vec3 on_body = Vec3::Zero(), moment_on_body = Vec3::Zero();
     for (const SamplePoint& q : inside_) {
       const ContactSegment& seg = segments_[q.segment];
       const double f = force[seg.member] * q.weight / depth_sum_[seg.member];
@@ -432,8 +426,13 @@ void Simulation::body_contact() {
       const Vec3 p = (1 - q.t) * nodes_.x[seg.a] + q.t * nodes_.x[seg.b];
       push_contact(seg.a, nodes_.x[seg.a], (1 - q.t) * F);
       push_contact(seg.b, nodes_.x[seg.b], q.t * F);
-      push_contact(k, p, -F);
+      on_body -= F;
+      moment_on_body -= (p - nodes_.x[k]).cross(F);
     }
+    nodes_.f[k] += on_body;
+    f_wall_[k] += on_body;
+    nodes_.m[k] += moment_on_body;
+    m_wall_[k] += moment_on_body;
   }
 }
 

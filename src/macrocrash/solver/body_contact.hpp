@@ -80,14 +80,23 @@ struct ContactSegment {
   // the section reaches along a direction (reach), which the radius only bounds.
   std::vector<std::array<double, 2>> hull;
   std::array<Mat3, 2> frame{Mat3::Identity(), Mat3::Identity()};
-  // The section's reach from the centre line along the global direction e at end `end`, that
-  // end's node triad being R: the support function of its outline hull in the section's plane
-  // (a component of e along the member reaches nothing: the member's ends are flat).
-  double reach(int end, const Mat3& R, const Vec3& e) const {
-    const Vec3 local = (R * frame[std::size_t(end)]).transpose() * e;
-    double h = 0;
-    for (const auto& [y, z] : hull) h = std::max(h, y * local.y() + z * local.z());
-    return h;
+  // The section's axes (y, z, global) midway between its ends, triads Ra and Rb: the mean of
+  // the two end sections' (nearly equal; either alone bent a symmetric member asymmetrically).
+  std::array<Vec3, 2> section_axes(const Mat3& Ra, const Mat3& Rb) const {
+    return {0.5 * (Ra * frame[0].col(1) + Rb * frame[1].col(1)),
+            0.5 * (Ra * frame[0].col(2) + Rb * frame[1].col(2))};
+  }
+  // The section's reach from the centre line towards each of the directions `columns` (global,
+  // one per column), its axes being `axes` (section_axes): the support function of its outline
+  // hull in its plane (a component along the member reaches nothing: its ends are flat).
+  template <int N>
+  Eigen::Matrix<double, N, 1> reach(const std::array<Vec3, 2>& axes,
+                                    const Eigen::Matrix<double, 3, N>& columns) const {
+    const Eigen::Matrix<double, N, 1> along_y = columns.transpose() * axes[0];
+    const Eigen::Matrix<double, N, 1> along_z = columns.transpose() * axes[1];
+    Eigen::Matrix<double, N, 1> most = Eigen::Matrix<double, N, 1>::Zero();
+    for (const auto& [y, z] : hull) most = most.cwiseMax(y * along_y + z * along_z);
+    return most;
   }
 };
 
