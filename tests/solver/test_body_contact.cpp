@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "macrocrash/core/input_error.hpp"
 #include "macrocrash/solver/simulation.hpp"
 #include "model_text.hpp"
 #include "run_to.hpp"
@@ -119,13 +120,13 @@ Pushed push_cross_member(const std::string& contact, int y, const std::string& n
 TEST(BodyContact, SpherePushingIntoASimplySupportedBeamLoadsItWhereItPresses) {
   // The sphere presses at y = 100: the supports carry 5 kN * 200 / 600 = 1.667 kN and 5 kN *
   // 400 / 600 = 3.333 kN, and the skin (10 kN/mm) is crushed 0.5 mm. (Frictionless, the sphere
-  // creeps down the bent beam's slope, 1 mm in 150 ms: the lever rule is taken where it presses
-  // at the end.)
+  // creeps down the bent beam's slope, 2.1 mm in 150 ms, pushed square to the bent elements:
+  // the lever rule is taken where it presses at the end.)
   const Pushed p = push_cross_member("sphere: {centre: [55, 100, 0], radius: 40}", 100, "sphere");
   std::printf("measured: reactions %.4f + %.4f kN, skin crush %.4f mm, centre at y = %.3f\n", p.r1,
               p.r2, p.crush, p.y);
   EXPECT_NEAR(p.r1 + p.r2, 5, 0.005 * 5);
-  EXPECT_NEAR(p.y, 100, 2);
+  EXPECT_NEAR(p.y, 100, 3);
   EXPECT_NEAR(p.r1, 5 * (300 - p.y) / 600, 0.005 * 5.0 / 3);
   EXPECT_NEAR(p.r2, 5 * (300 + p.y) / 600, 0.005 * 10.0 / 3);
   EXPECT_NEAR(p.crush, 0.5, 0.5);  // overshoots on the way
@@ -344,17 +345,19 @@ TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
     const auto m = testing::model_from(
         "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
         "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
-        "nodes: {1: [0, -300, 0], 2: [0, 300, 0], 10: [44, 30, 0], 11: [64, 30, 0]}\n"
+        "nodes: {1: [0, -300, 0], 2: [0, 300, 0], 10: [41, 30, 0], 11: [61, 30, 0]}\n"
         "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: " +
             std::to_string(n) +
             ", plastic: false}]\n"
             "rigid_bodies:\n"
             "  - {name: engine, nodes: [10, 11], mass: 20 kg, inertia: [1e5, 1e5, 1e5],\n"
-            "     contact: {box: {centre: [49.8, 30, 0], half_sizes: [40, 40, 40]}, crush: [[0, "
+            "     contact: {box: {centre: [51, 30, 0], half_sizes: [40, 40, 40]}, crush: [[0, "
             "0], [10 mm, 100 kN]]}}\n"
             "control: {end_time: 1}\n",
         "share_" + std::to_string(n));
+    // Built 1 mm clear (a member starting inside a skin is refused), then moved in.
     Simulation sim(m);
+    sim.nodes().x[sim.rigid_body_node(0)].x() -= 1.2;
     sim.compute();
     double total = 0, moment = 0;
     for (std::size_t i = 0; i < sim.nodes().size(); ++i) {
@@ -389,17 +392,22 @@ TEST(BodyContact, AMemberIsThePrismOfItsSectionWithFlatEnds) {
                     "steel}}\n"
                     "nodes: {") +
             c.nodes +
-            ", 10: [-10, 0, 0], 11: [10, 0, 0]}\n"
+            ", 10: [-16, 0, 0], 11: [4, 0, 0]}\n"
             "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: 4, plastic: "
             "false}]\n"
             "rigid_bodies:\n"
             "  - {name: engine, nodes: [10, 11], mass: 20 kg, inertia: [1e5, 1e5, 1e5],\n"
-            "     contact: {box: {centre: [0, 0, 0], half_sizes: [40, 40, 40]}, crush: [[0, 0], "
+            "     contact: {box: {centre: [-6, 0, 0], half_sizes: [40, 40, 40]}, crush: [[0, 0], "
             "[10 mm, 100 kN]]}}\n"
             "control: {end_time: 1}\n",
         "flat_end");
+    // Built 1 mm clear of the bar across (a member starting inside a skin is refused), then
+    // moved 6 mm in, 0.01 mm a pass as a run would (its points come in through the face).
     Simulation sim(m);
-    sim.compute();
+    for (int pass = 0; pass < 600; ++pass) {
+      sim.nodes().x[sim.rigid_body_node(0)].x() += 0.01;
+      sim.compute();
+    }
     double on_bar = 0;
     for (std::size_t i = 0; i < sim.nodes().size(); ++i)
       if (i != sim.rigid_body_node(0)) on_bar += sim.nodes().f[i].x();
@@ -437,6 +445,39 @@ TEST(BodyContact, AMemberDeepInABoxIsPushedOutThroughTheFaceItCameIn) {
   EXPECT_GT(sim.nodes().v[k].x(), 0);  // rebounding, not through
   EXPECT_NEAR(sim.nodes().x[k].y(), 0, 1e-6);
   EXPECT_LT(worst, 0.01);
+}
+
+TEST(BodyContact, AMemberStartingInsideASkinIsRefused) {
+  // A bar whose section starts 5 mm inside a box (its centre line 45 mm from the box's centre,
+  // half size 40, the section's half depth 10): refused, naming the body and the element,
+  // as a skin starting behind a wall is (pushed out at once, it threw the body with energy
+  // nothing supplied). 1 mm clear it is accepted.
+  auto model = [](const std::string& centre) {
+    return testing::model_from(
+        "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+        "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
+        "nodes: {1: [45, -300, 0], 2: [45, 300, 0], 10: [" +
+            centre + ", -10, 0], 11: [" + centre +
+            ", 10, 0]}\n"
+            "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false}]\n"
+            "rigid_bodies:\n"
+            "  - {name: engine, nodes: [10, 11], mass: 20 kg, inertia: [1e5, 1e5, 1e5],\n"
+            "     contact: {box: {centre: [" +
+            centre +
+            ", 0, 0], half_sizes: [40, 40, 40]}, crush: [[0, 0], [10 mm, 100 kN]]}}\n"
+            "control: {end_time: 1}\n",
+        "start_inside");
+  };
+  try {
+    Simulation sim(model("0"));
+    ADD_FAILURE() << "accepted a bar starting 5 mm inside the box";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    std::printf("measured: %s\n", what.c_str());
+    EXPECT_NE(what.find("rigid body 'engine'"), std::string::npos);
+    EXPECT_NE(what.find("starts 5 mm inside"), std::string::npos);
+  }
+  EXPECT_NO_THROW(Simulation sim(model("-6")));
 }
 
 TEST(BodyContact, ACrushedSkinReboundingOffAFiniteFloorLandsOnItAgain) {

@@ -52,7 +52,7 @@ void Simulation::assemble_body_contacts(const model::Model& m) {
       if (hull.empty()) hull.assign(outline.begin(), outline.end());  // a flat outline
       const Interface& ib = g->interfaces[2 * e + 1];
       segments_.push_back({ia.node, ib.node, radius, it->second, std::move(hull),
-                           std::array<Mat3, 2>{ia.frame, ib.frame}});
+                           std::array<Mat3, 2>{ia.frame, ib.frame}, g->ids[e]});
     }
   }
   for (std::size_t r = 0; r < m.rigid_bodies.size(); ++r) {
@@ -110,10 +110,42 @@ void Simulation::assemble_body_contacts(const model::Model& m) {
     for (std::size_t g = 0; g < segments_.size(); ++g)
       if (rigid_of_[segments_[g].a] != int(r) && rigid_of_[segments_[g].b] != int(r))
         skin.segments.push_back(g);
+    // Sample points half the box's smallest half size (the sphere's half radius) apart along
+    // each segment as it is at the start, at most 64 pieces.
+    const double spacing = 0.5 * (c.sphere ? c.radius : c.half_sizes.minCoeff());
+    skin.sample_count.assign(segments_.size(), 0);
+    skin.sample_offset.assign(segments_.size(), 0);
+    std::size_t total = 0;
+    for (const std::size_t g : skin.segments) {
+      const double L = (nodes_.x[segments_[g].b] - nodes_.x[segments_[g].a]).norm();
+      skin.sample_count[g] = std::clamp(int(std::ceil(L / spacing)), 1, 64);
+      skin.sample_offset[g] = total;
+      total += std::size_t(skin.sample_count[g]) + 1;
+    }
+    skin.samples.assign(total, {});
     skin.record.name = rb.name;
     skins_.push_back(std::move(skin));
   }
   skin_wall_force_.assign(walls_.size(), 0.0);
+  // A member that starts inside a skin would be pushed out at once with energy nothing
+  // supplied (a bar 30 mm into a box at rest threw the body sideways with 45 J): refused, as a
+  // skin starting behind a wall is.
+  for (BodySkin& s : skins_) {
+    const auto [depth, g] = member_contact(s, skin_box(s), true);
+    if (!(depth > 1e-6)) continue;
+    const model::RigidBody& rb = m.rigid_bodies[s.body];
+    const ContactSegment& seg = segments_[g];
+    auto name = [&](std::size_t node) {
+      return node < node_ids_.size() ? std::to_string(node_ids_[node]) : std::string("internal");
+    };
+    throw detail::error_at(
+        rb.contact->source,
+        fmt::format("rigid body '{}': element {} (nodes {}, {}) starts {:.4g} mm inside its "
+                    "contact {}: a skin cannot start crushed; shrink or move the {} so that it "
+                    "clears the member's section",
+                    rb.name, seg.element, name(seg.a), name(seg.b), depth,
+                    s.sphere ? "sphere" : "box", s.sphere ? "sphere" : "box"));
+  }
   note_skin_neighbours();
 }
 
@@ -291,149 +323,234 @@ void Simulation::body_contact() {
       skin_wall_force_[w] += f;
       s.record.peak = std::max(s.record.peak, f);
     }
-    // Members: each member's deepest point inside the box (or sphere), with its section's
-    // radius, is pushed out through the nearest face; the body takes the opposite force there.
-    using Deepest = SamplePoint;
-    std::vector<Deepest>& deepest = member_deepest_;
-    deepest.assign(s.members.size(), Deepest{});
-    inside_.clear();
-    depth_sum_.assign(s.members.size(), 0.0);
-    const double spacing =
-        0.5 * (s.sphere ? s.radius : std::min({s.half[0], s.half[1], s.half[2]}));
-    for (const std::size_t g : s.near) {
-      const ContactSegment& seg = segments_[g];
-      const SegmentReach& reach = segment_reach_[g];
+    member_contact(s, box, false);
+  }
+}
+
+std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const SkinBox& box,
+                                                          bool dry) {
+  const std::size_t k = s.master;
+  const Vec3& centre = box.centre;
+  const Mat3& A = box.axes;
+  // Each member's deepest point inside the box (or sphere) sets its force, which its points
+  // inside share; the body takes the opposite forces there.
+  using Deepest = SamplePoint;
+  std::vector<Deepest>& deepest = member_deepest_;
+  deepest.assign(s.members.size(), Deepest{});
+  inside_.clear();
+  depth_sum_.assign(s.members.size(), 0.0);
+  std::pair<double, std::size_t> start{0.0, 0};
+  if (!dry) ++s.pass;
+  for (const std::size_t g : dry ? s.segments : s.near) {
+    const ContactSegment& seg = segments_[g];
+    const SegmentReach reach = dry ? segment_reach(g) : segment_reach_[g];
+    if (!dry) {
       // A lighter node coming near shortens the step before it can touch (skin_frequency).
       if (box.apart(reach, seg.radius + skin_margin(box, reach.speed))) continue;
       if (take_lighter_nodes(s, seg)) skin_neighbour_nearer_ = true;
-      if (box.apart(reach, seg.radius)) continue;
-      const Vec3 xa = nodes_.x[seg.a], xb = nodes_.x[seg.b];
-      const Vec3 d = xb - xa;
-      const double L = d.norm();
-      // Only the part of the segment within the box grown by the section's radius (the
-      // sphere's bounding box) can hold a sample inside: the segment clipped to those slabs in
-      // the box's axes. A sample outside them has a negative penetration and would count for
-      // nothing, so the samples taken are the same as along the whole segment.
-      const Vec3 qa = A.transpose() * (xa - centre), qd = A.transpose() * d;
-      double t0 = 0, t1 = 1;
-      for (int i = 0; i < 3 && t0 <= t1; ++i) {
-        const double limit = (s.sphere ? s.radius : s.half[i]) + seg.radius;
-        if (std::abs(qd[i]) < 1e-12 * (1 + L)) {
-          if (std::abs(qa[i]) > limit) t1 = -1;
-          continue;
-        }
-        double ta = (-limit - qa[i]) / qd[i], tb = (limit - qa[i]) / qd[i];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta);
-        t1 = std::min(t1, tb);
+    }
+    if (box.apart(reach, seg.radius)) continue;
+    const Vec3 xa = nodes_.x[seg.a], xb = nodes_.x[seg.b];
+    const Vec3 d = xb - xa;
+    const double L = d.norm();
+    // Only the part of the segment within the box grown by the section's radius (the
+    // sphere's bounding box) can hold a sample inside: the segment clipped to those slabs in
+    // the box's axes. A sample outside them has a negative penetration and would count for
+    // nothing, so the samples taken are the same as along the whole segment.
+    const Vec3 qa = A.transpose() * (xa - centre), qd = A.transpose() * d;
+    double t0 = 0, t1 = 1;
+    for (int i = 0; i < 3 && t0 <= t1; ++i) {
+      const double limit = (s.sphere ? s.radius : s.half[i]) + seg.radius;
+      if (std::abs(qd[i]) < 1e-12 * (1 + L)) {
+        if (std::abs(qa[i]) > limit) t1 = -1;
+        continue;
       }
-      if (t0 > t1) continue;
-      // The member is the prism of its section along the segment, with flat ends: along a
-      // direction its section reaches as far as its outline does (ContactSegment::reach). A
-      // sphere of the outline's radius swept along it put a cap of that radius on each end and
-      // the radius all round: a sill ending 110 mm behind a wheel's box started 49 mm inside
-      // it, and a hinge pillar 120 mm deep reached 78 mm towards the wheel instead of 60.
-      const std::array<Vec3, 2> section = seg.section_axes(nodes_.R[seg.a], nodes_.R[seg.b]);
-      // Towards the box's centre from a face with outward normal +A_i (first) and -A_i.
-      std::array<Vec3, 2> box_reach{};
-      if (!s.sphere) {
-        Eigen::Matrix<double, 3, 6> directions;
-        directions << -A, A;
-        const Eigen::Matrix<double, 6, 1> r = seg.reach<6>(section, directions);
-        box_reach = {r.head<3>(), r.tail<3>()};
-      }
-      const int n = std::clamp(int(std::ceil(L / spacing)), 1, 64);
-      const int first = std::max(0, int(std::ceil(t0 * n - 1e-9)));
-      const int last = std::min(n, int(std::floor(t1 * n + 1e-9)));
-      for (int j = first; j <= last; ++j) {
-        const double t = double(j) / n;
-        const Vec3 p = xa + t * d;
+      double ta = (-limit - qa[i]) / qd[i], tb = (limit - qa[i]) / qd[i];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    if (t0 > t1) continue;
+    // The member is the prism of its section along the segment, with flat ends: along a
+    // direction its section reaches as far as its outline does (ContactSegment::reach). A
+    // sphere of the outline's radius swept along it put a cap of that radius on each end and
+    // the radius all round: a sill ending 110 mm behind a wheel's box started 49 mm inside
+    // it, and a hinge pillar 120 mm deep reached 78 mm towards the wheel instead of 60.
+    const std::array<Vec3, 2> section = seg.section_axes(nodes_.R[seg.a], nodes_.R[seg.b]);
+    // Towards the box's centre from a face with outward normal +A_i (first) and -A_i.
+    std::array<Vec3, 2> box_reach{};
+    if (!s.sphere) {
+      Eigen::Matrix<double, 3, 6> directions;
+      directions << -A, A;
+      const Eigen::Matrix<double, 6, 1> r = seg.reach<6>(section, directions);
+      box_reach = {r.head<3>(), r.tail<3>()};
+    }
+    // How deep the point p of the centre line is, along which normal, and through which face
+    // of a box; `held`, a point inside at the last pass (its face or direction kept).
+    auto sample_depth = [&](const Vec3& p, const BodySkin::Sample* held) {
+      struct {
         double depth;
         Vec3 normal;
-        int face = -1;
-        if (s.sphere) {
-          const Vec3 r = p - centre;
-          const double dist = r.norm();
-          normal = dist > 0 ? Vec3(r / dist) : Vec3(A.col(0));
-          depth = s.radius + seg.reach<1>(section, -normal)(0) - dist;
+        int face;
+      } hit{0.0, Vec3::Zero(), -1};
+      if (s.sphere) {
+        // In the plane of the member's section at p: the sphere's slice there, a disc of
+        // radius sqrt(R^2 - s^2) at distance s along the member from the centre, overlaps the
+        // section by that radius plus the section's reach towards the sphere's axis point, less
+        // their distance; out along that distance, square to the member. (Radially out from the
+        // sphere's centre instead, the points beside the nearest one were pushed along the
+        // member, and a bar went through a sphere.) A point held that has gone past the
+        // sphere's axis keeps its direction.
+        const Vec3 r = p - centre;
+        const double along = L > 0 ? r.dot(d) / L : 0.0;
+        const Vec3 across = L > 0 ? Vec3(r - along * d / L) : r;
+        const double slice2 = s.radius * s.radius - along * along;
+        if (!(slice2 > 0)) {
+          hit.depth = -std::numeric_limits<double>::infinity();
+          return hit;
+        }
+        const double dist = across.norm();
+        const double slice = std::sqrt(slice2);
+        if (held && across.dot(held->normal) <= 0) {
+          hit.normal = held->normal;
+          hit.depth = slice + seg.reach<1>(section, -hit.normal)(0) - across.dot(hit.normal);
         } else {
-          const Vec3 q = A.transpose() * (p - centre);
-          auto reach_towards = [&](int i, std::size_t side) { return box_reach[side][i]; };
-          // A member already in is pushed back out through the face it came in by, however
-          // deep it has gone, where it is within the box's other two extents. (Through the face
-          // nearest it instead, a hinge pillar pushed 60 mm into a wheel's 200 mm wide box was
-          // nearer its side face than its rear: it was pushed sideways, from less deep, the
-          // skin unloaded, and the wheel swallowed the pillar and the sill's end.)
-          int axis = 0;
-          std::size_t side = 0;
-          const int came_in = s.members[seg.member].face;
-          if (came_in >= 0) {
-            axis = came_in / 2;
-            side = std::size_t(came_in % 2);
-          } else {
-            // Out through the face nearest the centre line, as far as the section reaches past
-            // it. (The face nearest the section instead would push a member lying through the
-            // box out along its own length near the box's sides, where the section's reach
-            // along the member is nothing: a bar across a face pressed at 29.5 kN, not 41.4.)
-            for (int i = 1; i < 3; ++i)
-              if (s.half[i] - std::abs(q[i]) < s.half[axis] - std::abs(q[axis])) axis = i;
-            side = q[axis] >= 0 ? 0 : 1;
+          hit.normal = dist > 0 ? Vec3(across / dist) : held ? held->normal : Vec3(A.col(0));
+          hit.depth = slice + seg.reach<1>(section, -hit.normal)(0) - dist;
+        }
+        return hit;
+      }
+      const Vec3 q = A.transpose() * (p - centre);
+      // How far the section at p is past face (i, side) into the box: the box's half size
+      // plus the section's reach towards the box's centre, less the centre line's distance
+      // out from the centre plane along the face's normal.
+      auto past = [&](int i, std::size_t side) {
+        return s.half[i] + box_reach[side][i] - (side == 0 ? q[i] : -q[i]);
+      };
+      auto side_of = [&](int i) { return std::size_t(q[i] >= 0 ? 0 : 1); };
+      int axis = 0;
+      if (held && held->face >= 0) {
+        // A point already in is pushed back out through the face it came in by, however deep
+        // it has gone, while it is within the box's other two extents. (Through the face
+        // nearest it, a hinge pillar pushed 60 mm into a wheel's 200 mm wide box was nearer its
+        // side face than its rear: it was pushed sideways from less deep, the skin unloaded,
+        // and the wheel swallowed the pillar and the sill's end.)
+        axis = held->face / 2;
+        const auto side = std::size_t(held->face % 2);
+        hit.depth = past(axis, side);
+        for (int i = 0; i < 3; ++i)
+          if (const double beside = past(i, side_of(i)); i != axis && beside <= 0)
+            hit.depth = std::min(hit.depth, beside);  // out past a side: not inside
+        hit.face = held->face;
+      } else {
+        // A point coming in: through the face it is least far past, the section's reach
+        // included (the face it has just crossed); inside only if past all three. (Per point:
+        // with one face per member, a box sliding along a bar that lies across its edge pushed
+        // the points that came in through the side out through the front, and made energy.)
+        double least = past(0, side_of(0));
+        for (int i = 1; i < 3; ++i)
+          if (const double v = past(i, side_of(i)); v < least) {
+            least = v;
+            axis = i;
           }
-          face = 2 * axis + int(side);
-          const double sign = side == 0 ? 1.0 : -1.0;
-          depth = s.half[axis] + reach_towards(axis, side) - sign * q[axis];
-          if (came_in >= 0)
-            for (int i = 0; i < 3; ++i) {
-              if (i == axis) continue;
-              const double beside =
-                  s.half[i] + reach_towards(i, q[i] >= 0 ? 0 : 1) - std::abs(q[i]);
-              if (beside <= 0) depth = std::min(depth, beside);  // out past a side: not inside
-            }
-          normal = sign * A.col(axis);
-        }
-        Deepest& best = deepest[seg.member];
-        if (depth > best.depth) best = {depth, g, t, normal, 0.0, face};
-        if (depth > 0) {
-          // Each sample stands for its piece of the segment, half a piece at the segment's ends:
-          // a node between two elements of a member is sampled by both, once in all, so the
-          // share does not depend on how the member is divided.
-          const double weight = depth * (j == 0 || j == n ? 0.5 : 1.0) * L / n;
-          inside_.push_back({depth, g, t, normal, weight, face});
-          depth_sum_[seg.member] += weight;
-        }
+        hit.depth = least;
+        hit.face = 2 * axis + int(side_of(axis));
+      }
+      hit.normal = (hit.face % 2 == 0 ? 1.0 : -1.0) * A.col(axis);
+      return hit;
+    };
+    const int n = s.sample_count[g];
+    const int first = std::max(0, int(std::ceil(t0 * n - 1e-9)));
+    const int last = std::min(n, int(std::floor(t1 * n + 1e-9)));
+    for (int j = first; j <= last; ++j) {
+      const double t = double(j) / n;
+      const Vec3 p = xa + t * d;
+      BodySkin::Sample& state = s.samples[s.sample_offset[g] + std::size_t(j)];
+      const bool was_in = !dry && state.pass == s.pass - 1;
+      const auto hit = sample_depth(p, was_in ? &state : nullptr);
+      if (dry) {
+        if (hit.depth > start.first) start = {hit.depth, g};
+        continue;
+      }
+      if (hit.depth > 0) {
+        state.pass = s.pass;
+        state.face = hit.face;
+        state.normal = hit.normal;
+      }
+      Deepest& best = deepest[seg.member];
+      if (hit.depth > best.depth) best = {hit.depth, g, t, hit.normal, 0.0};
+      // A sphere's contact with a member is a point, where the member comes deepest (its
+      // patch, sqrt(2 R depth) long, is shorter than the samples' spacing): its whole force acts
+      // there (below). A box's face loads the length it presses.
+      if (hit.depth > 0 && !s.sphere) {
+        // Each sample stands for its piece of the segment, half a piece at the segment's ends:
+        // a node between two elements of a member is sampled by both, once in all, so the
+        // share does not depend on how the member is divided.
+        const double weight = hit.depth * (j == 0 || j == n ? 0.5 : 1.0) * L / n;
+        inside_.push_back({hit.depth, g, t, hit.normal, weight});
+        depth_sum_[seg.member] += weight;
       }
     }
-    // The member's force, from its deepest point's penetration, is shared by its points inside
-    // in proportion to their penetration: a face pressing a member along a length loads that
-    // length, not one point of it.
-    std::vector<double>& force = member_force_;
-    force.assign(s.members.size(), 0.0);
-    for (std::size_t mbr = 0; mbr < s.members.size(); ++mbr) {
-      const Deepest& best = deepest[mbr];
-      if (!s.sphere) s.members[mbr].face = best.depth > 0 ? best.face : -1;
-      if (best.depth <= 0 && s.members[mbr].deepest == 0) continue;
-      force[mbr] = s.members[mbr].force(s.crush, s.stiffness, std::max(best.depth, 0.0));
-      s.record.max_crush = std::max(s.record.max_crush, best.depth);
-      if (best.depth > 0) s.record.peak = std::max(s.record.peak, force[mbr]);
+    // A sphere is deepest where the centre line comes nearest its centre, which the samples
+    // (half its radius apart) may straddle: that point sets the member's force too (the stop
+    // of a sphere on a bar depended on where the bar's samples fell, by up to 3.5 %). Its
+    // state is the nearest sample's.
+    if (s.sphere && !dry && L > 0) {
+      const double tc =
+          std::clamp((centre - xa).dot(d) / (L * L), std::max(t0, 0.0), std::min(t1, 1.0));
+      const int nearest = std::clamp(int(std::lround(tc * n)), 0, n);
+      const BodySkin::Sample& near_state = s.samples[s.sample_offset[g] + std::size_t(nearest)];
+      // (Its pass is this one's when the nearest sample was inside now; it was inside before.)
+      const bool held = near_state.pass >= s.pass - 1 && near_state.pass >= 0;
+      const auto hit = sample_depth(xa + tc * d, held ? &near_state : nullptr);
+      Deepest& best = deepest[seg.member];
+      if (hit.depth > best.depth) best = {hit.depth, g, tc, hit.normal, 0.0};
     }
-    // The body takes the samples' forces as one resultant about its centre.
-    Vec3 on_body = Vec3::Zero(), moment_on_body = Vec3::Zero();
-    for (const SamplePoint& q : inside_) {
-      const ContactSegment& seg = segments_[q.segment];
-      const double f = force[seg.member] * q.weight / depth_sum_[seg.member];
-      if (!(f > 0)) continue;
-      const Vec3 F = f * q.normal;
-      const Vec3 p = (1 - q.t) * nodes_.x[seg.a] + q.t * nodes_.x[seg.b];
-      push_contact(seg.a, nodes_.x[seg.a], (1 - q.t) * F);
-      push_contact(seg.b, nodes_.x[seg.b], q.t * F);
-      on_body -= F;
-      moment_on_body -= (p - nodes_.x[k]).cross(F);
-    }
-    nodes_.f[k] += on_body;
-    f_wall_[k] += on_body;
-    nodes_.m[k] += moment_on_body;
-    m_wall_[k] += moment_on_body;
   }
+  if (dry) return start;
+  // The member's force, from its deepest point's penetration, is shared by its points inside
+  // in proportion to their penetration: a face pressing a member along a length loads that
+  // length, not one point of it.
+  std::vector<double>& force = member_force_;
+  force.assign(s.members.size(), 0.0);
+  for (std::size_t mbr = 0; mbr < s.members.size(); ++mbr) {
+    const Deepest& best = deepest[mbr];
+    if (best.depth <= 0 && s.members[mbr].deepest == 0) continue;
+    force[mbr] = s.members[mbr].force(s.crush, s.stiffness, std::max(best.depth, 0.0));
+    s.record.max_crush = std::max(s.record.max_crush, best.depth);
+    if (best.depth > 0) s.record.peak = std::max(s.record.peak, force[mbr]);
+  }
+  // The body takes the samples' forces as one resultant about its centre.
+  Vec3 on_body = Vec3::Zero(), moment_on_body = Vec3::Zero();
+  for (const SamplePoint& q : inside_) {
+    const ContactSegment& seg = segments_[q.segment];
+    const double f = force[seg.member] * q.weight / depth_sum_[seg.member];
+    if (!(f > 0)) continue;
+    const Vec3 F = f * q.normal;
+    const Vec3 p = (1 - q.t) * nodes_.x[seg.a] + q.t * nodes_.x[seg.b];
+    push_contact(seg.a, nodes_.x[seg.a], (1 - q.t) * F);
+    push_contact(seg.b, nodes_.x[seg.b], q.t * F);
+    on_body -= F;
+    moment_on_body -= (p - nodes_.x[k]).cross(F);
+  }
+  // A sphere's member, or a box's whose deepest point alone is inside (round-off): the force
+  // acts at the deepest point.
+  for (std::size_t mbr = 0; mbr < s.members.size(); ++mbr) {
+    if (!(force[mbr] > 0) || depth_sum_[mbr] > 0) continue;
+    const Deepest& best = deepest[mbr];
+    const ContactSegment& seg = segments_[best.segment];
+    const Vec3 F = force[mbr] * best.normal;
+    const Vec3 p = (1 - best.t) * nodes_.x[seg.a] + best.t * nodes_.x[seg.b];
+    push_contact(seg.a, nodes_.x[seg.a], (1 - best.t) * F);
+    push_contact(seg.b, nodes_.x[seg.b], best.t * F);
+    on_body -= F;
+    moment_on_body -= (p - nodes_.x[k]).cross(F);
+  }
+  nodes_.f[k] += on_body;
+  f_wall_[k] += on_body;
+  nodes_.m[k] += moment_on_body;
+  m_wall_[k] += moment_on_body;
+  return start;
 }
 
 void Simulation::skin_friction(std::size_t k, const Vec3& at, const model::Wall& wall,

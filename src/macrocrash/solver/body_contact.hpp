@@ -22,9 +22,6 @@ struct SkinContact {
   // A wall's, bit k for the box's corner k: in front of its rectangle last step; gone round its
   // edge (beside it, not on it).
   unsigned in_front = 0, beside = 0;
-  // A member's, in a box: the face it came in through (2 axis + 0 for the face whose outward
-  // normal is +axis, 1 for -axis), kept until no part of it is inside; -1 while it is out.
-  int face = -1;
   double force(const Curve& crush, double stiffness, double penetration);
 };
 
@@ -49,6 +46,19 @@ struct BodySkin {
   std::vector<char> meets_wall;
   std::vector<SkinContact> members;   // per member that can enter it
   std::vector<std::size_t> segments;  // the segments that can enter it: not its body's own
+  // Its sample points along each segment (fixed at assembly, from the segment's length: the
+  // same material points every step), sample_offset[g] + j the j-th of segment g's
+  // sample_count[g] + 1, and each one's state: a point inside at the last pass keeps the face
+  // (a box) or the direction (a sphere) it is pushed out through (docs/derivations.md §16).
+  std::vector<int> sample_count;
+  std::vector<std::size_t> sample_offset;
+  struct Sample {
+    long pass = -1;  // the last pass (body_contact call) it was inside at
+    int face = -1;   // a box's: 2 axis + 0 (outward normal +axis) or 1 (-axis)
+    Vec3 normal = Vec3::Zero();
+  };
+  std::vector<Sample> samples;
+  long pass = 0;
   // The lightest free node of a member that has come within kSkinApproach of the box (or
   // sphere): the skin's stiffness on it bounds the step (derivations §16, "Stable step").
   double lightest_near = std::numeric_limits<double>::infinity();
@@ -80,6 +90,7 @@ struct ContactSegment {
   // the section reaches along a direction (reach), which the radius only bounds.
   std::vector<std::array<double, 2>> hull;
   std::array<Mat3, 2> frame{Mat3::Identity(), Mat3::Identity()};
+  int element = 0;  // the element's id (messages)
   // The section's axes (y, z, global) midway between its ends, triads Ra and Rb: the mean of
   // the two end sections' (nearly equal; either alone bent a symmetric member asymmetrically).
   std::array<Vec3, 2> section_axes(const Mat3& Ra, const Mat3& Rb) const {
@@ -114,7 +125,6 @@ struct SamplePoint {
   double t = 0;
   Vec3 normal = Vec3::Zero();
   double weight = 0;  // its share of the member's force: depth times the length it stands for
-  int face = -1;      // in a box: the face it is pushed out through (SkinContact::face)
 };
 
 }  // namespace macrocrash::solver

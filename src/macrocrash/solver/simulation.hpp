@@ -245,6 +245,10 @@ class Simulation {
     bool apart(const SegmentReach& segment, double margin) const;
   };
   SkinBox skin_box(const BodySkin& s) const;
+  // A skin's contact with the members near it (its `near` list, or all its segments when
+  // `dry`): with `dry` nothing is applied or remembered and the deepest penetration is returned
+  // with the segment it is on (the start check); otherwise the forces are applied.
+  std::pair<double, std::size_t> member_contact(BodySkin& s, const SkinBox& box, bool dry);
   SegmentReach segment_reach(std::size_t segment) const;  // where segments_[segment] is now
   // Records the lightest member node near each skin (BodySkin::lightest_near); true when one is
   // lighter than before.
