@@ -332,6 +332,19 @@ TEST(BodyContact, ABoxSlidingOnAFloorWithFrictionStopsWhereCoulombSays) {
   EXPECT_LT(worst, 0.01);
 }
 
+// Moves rigid body 0 by dx along x with the velocity that covers it in a step (a point comes
+// into a skin no deeper than the skin and it can close in within a step), after a first step
+// at rest if none was taken.
+void move_body_along_x(Simulation& sim, double dx) {
+  if (sim.steps() == 0) {
+    sim.compute();
+    sim.advance();
+  }
+  const std::size_t k = sim.rigid_body_node(0);
+  sim.nodes().x[k].x() += dx;
+  sim.nodes().v[k].x() = dx / sim.dt();
+}
+
 TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
   // The box's face (y = -10 to 70) pressing a straight 600 mm beam 0.2 mm deep: the member's
   // force, the crush curve there (2 kN), lands on the beam's nodes with its resultant under
@@ -355,9 +368,10 @@ TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
             "0], [10 mm, 100 kN]]}}\n"
             "control: {end_time: 1}\n",
         "share_" + std::to_string(n));
-    // Built 1 mm clear (a member starting inside a skin is refused), then moved in.
+    // Built 1 mm clear (a member starting inside a skin is refused), then moved in, in one
+    // step, with the speed that takes it there.
     Simulation sim(m);
-    sim.nodes().x[sim.rigid_body_node(0)].x() -= 1.2;
+    move_body_along_x(sim, -1.2);
     sim.compute();
     double total = 0, moment = 0;
     for (std::size_t i = 0; i < sim.nodes().size(); ++i) {
@@ -405,7 +419,7 @@ TEST(BodyContact, AMemberIsThePrismOfItsSectionWithFlatEnds) {
     // moved 6 mm in, 0.01 mm a pass as a run would (its points come in through the face).
     Simulation sim(m);
     for (int pass = 0; pass < 600; ++pass) {
-      sim.nodes().x[sim.rigid_body_node(0)].x() += 0.01;
+      move_body_along_x(sim, 0.01);
       sim.compute();
     }
     double on_bar = 0;
@@ -478,6 +492,43 @@ TEST(BodyContact, AMemberStartingInsideASkinIsRefused) {
     EXPECT_NE(what.find("starts 5 mm inside"), std::string::npos);
   }
   EXPECT_NO_THROW(Simulation sim(model("-6")));
+}
+
+TEST(BodyContact, ASphereMeetingABarEndOnPressesItsFlatEnd) {
+  // A 100 kg sphere (radius 40) at 1 m/s onto the end of a fixed 20 x 20 mm bar along its
+  // axis, and 1 mm and 5 mm off it: the end's section takes 50 J in a skin of 10 kN/mm,
+  // sqrt(2 * 50 / 10) = 3.162 mm, and gives it back (elastic). Across alone, the sphere had no
+  // direction to push the bar's end and pushed it sideways, making 1.4 kJ on the axis.
+  for (const char* off : {"0", "1", "5"}) {
+    const auto m = testing::model_from(
+        std::string("materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 "
+                    "MPa}}\n"
+                    "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: "
+                    "steel}}\n"
+                    "nodes: {1: [-300, 0, 0], 2: [0, 0, 0], 10: [31, ") +
+            off + ", 0], 11: [51, " + off +
+            ", 0]}\n"
+            "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false}]\n"
+            "fixed: [{nodes: [1, 2], dofs: all}]\n"
+            "rigid_bodies:\n"
+            "  - {name: ball, nodes: [10, 11], mass: 100 kg, inertia: [1e9, 1e9, 1e9],\n"
+            "     contact: {sphere: {centre: [41, " +
+            off +
+            ", 0], radius: 40}, crush: [[0, 0], [10 mm, 100 kN]]}}\n"
+            "initial_velocity: [{nodes: [10, 11], velocity: [-1 m/s, 0, 0]}]\n"
+            "control: {end_time: 20}\n",
+        "sphere_end_on");
+    Simulation sim(m);
+    const double worst = testing::run_to(sim, 20);
+    const std::size_t k = sim.rigid_body_node(0);
+    const double crush = sim.body_skins()[0].record.max_crush;
+    std::printf("measured: %s mm off: crush %.4f mm, leaves at (%.4f, %.4f) m/s\n", off, crush,
+                sim.nodes().v[k].x(), sim.nodes().v[k].y());
+    EXPECT_NEAR(crush, std::sqrt(10.0), 0.01);
+    EXPECT_NEAR(sim.nodes().v[k].x(), 1.0, 0.01);
+    EXPECT_NEAR(sim.nodes().v[k].y(), 0.0, 1e-6);
+    EXPECT_LT(worst, 0.01);
+  }
 }
 
 TEST(BodyContact, ACrushedSkinReboundingOffAFiniteFloorLandsOnItAgain) {

@@ -387,36 +387,61 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
     }
     // How deep the point p of the centre line is, along which normal, and through which face
     // of a box; `held`, a point inside at the last pass (its face or direction kept).
-    auto sample_depth = [&](const Vec3& p, const BodySkin::Sample* held) {
+    auto sample_depth = [&](const Vec3& p, const BodySkin::Sample* held, int end) {
       struct {
         double depth;
         Vec3 normal;
         int face;
-      } hit{0.0, Vec3::Zero(), -1};
+      } hit{-std::numeric_limits<double>::infinity(), Vec3::Zero(), -1};
       if (s.sphere) {
-        // In the plane of the member's section at p: the sphere's slice there, a disc of
-        // radius sqrt(R^2 - s^2) at distance s along the member from the centre, overlaps the
-        // section by that radius plus the section's reach towards the sphere's axis point, less
-        // their distance; out along that distance, square to the member. (Radially out from the
-        // sphere's centre instead, the points beside the nearest one were pushed along the
-        // member, and a bar went through a sphere.) A point held that has gone past the
-        // sphere's axis keeps its direction.
+        // Across (face 0): in the plane of the member's section at p, the sphere's slice there,
+        // a disc of radius sqrt(R^2 - s^2) at distance s along the member from the centre,
+        // overlaps the section by that radius plus the section's reach towards the sphere's
+        // axis point, less their distance; out along that distance, square to the member.
+        // (Radially out from the sphere's centre instead, the points beside the nearest one
+        // were pushed along the member, and a bar went through a sphere.) A point held that
+        // has gone past the sphere's axis keeps its direction.
         const Vec3 r = p - centre;
         const double along = L > 0 ? r.dot(d) / L : 0.0;
         const Vec3 across = L > 0 ? Vec3(r - along * d / L) : r;
         const double slice2 = s.radius * s.radius - along * along;
-        if (!(slice2 > 0)) {
-          hit.depth = -std::numeric_limits<double>::infinity();
-          return hit;
-        }
         const double dist = across.norm();
-        const double slice = std::sqrt(slice2);
-        if (held && across.dot(held->normal) <= 0) {
-          hit.normal = held->normal;
-          hit.depth = slice + seg.reach<1>(section, -hit.normal)(0) - across.dot(hit.normal);
-        } else {
-          hit.normal = dist > 0 ? Vec3(across / dist) : held ? held->normal : Vec3(A.col(0));
-          hit.depth = slice + seg.reach<1>(section, -hit.normal)(0) - dist;
+        if (slice2 > 0 && dist > 0) {
+          const double slice = std::sqrt(slice2);
+          if (held && held->face == 0 && across.dot(held->normal) <= 0) {
+            hit.normal = held->normal;
+            hit.depth = slice + seg.reach<1>(section, -hit.normal)(0) - across.dot(hit.normal);
+          } else {
+            hit.normal = across / dist;
+            hit.depth = slice + seg.reach<1>(section, -hit.normal)(0) - dist;
+          }
+          hit.face = 0;
+        }
+        // End on (face 1), at a segment's end: its flat section, a disc of the section's
+        // reach, pressed by the sphere beyond it, out from the sphere's centre to the disc's
+        // nearest point. A point coming in takes the lesser of the two penetrations (the side
+        // it has just crossed). (Across alone, a sphere meeting a bar end-on had no direction
+        // to push it and pushed it sideways or along itself, making energy.)
+        if (end >= 0 && L > 0 && !(held && held->face == 0)) {
+          const Vec3 out = (end == 1 ? 1.0 : -1.0) * d / L;
+          const Vec3 to_centre = centre - p;
+          const double beyond = to_centre.dot(out);
+          if (beyond > 0) {
+            const Vec3 lateral = to_centre - beyond * out;
+            const double off = lateral.norm();
+            const double disc = off > 0 ? seg.reach<1>(section, lateral / off)(0) : 0.0;
+            const Vec3 gap = -beyond * out - std::max(0.0, off - disc) *
+                                                 (off > 0 ? Vec3(lateral / off) : Vec3::Zero());
+            const double depth = s.radius - gap.norm();
+            const bool keep = held && held->face == 1;
+            const bool across_in = hit.face == 0 && hit.depth > 0;
+            if (keep || (!across_in && depth > hit.depth) ||
+                (across_in && depth > 0 && depth < hit.depth)) {
+              hit.depth = depth;
+              hit.normal = gap.norm() > 0 ? Vec3(gap / gap.norm()) : Vec3(-out);
+              hit.face = 1;
+            }
+          }
         }
         return hit;
       }
@@ -462,15 +487,60 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
     const int n = s.sample_count[g];
     const int first = std::max(0, int(std::ceil(t0 * n - 1e-9)));
     const int last = std::min(n, int(std::floor(t1 * n + 1e-9)));
+    // A sphere pressing a segment's end on: the end's section takes it, and the points behind
+    // the end do not come in across (inside the sphere sideways by as much as its slice, they
+    // came in deep, from nothing: a sphere 1 mm off a bar's axis made 119 J).
+    using Hit = decltype(sample_depth(Vec3(), nullptr, -1));
+    // The deepest a point can come in within a step (twice the closing speed's bound).
+    const double entry_limit = 2 * dt_prev_ * (box.surface_speed + reach.speed);
+    std::array<Hit, 2> end_hit{};
+    std::array<bool, 2> end_taken{false, false};
+    bool end_on = false;
+    auto sample_state = [&](int j) -> BodySkin::Sample& {
+      return s.samples[s.sample_offset[g] + std::size_t(j)];
+    };
+    if (s.sphere)
+      for (int e = 0; e < 2; ++e) {
+        const int j = e == 0 ? 0 : n;
+        if (j < first || j > last) continue;
+        const BodySkin::Sample& state = sample_state(j);
+        const bool was_in = !dry && state.pass == s.pass - 1;
+        end_hit[std::size_t(e)] =
+            sample_depth(xa + double(j) / n * d, was_in ? &state : nullptr, e);
+        end_taken[std::size_t(e)] = true;
+        end_on = end_on || (end_hit[std::size_t(e)].face == 1 && end_hit[std::size_t(e)].depth > 0);
+      }
     for (int j = first; j <= last; ++j) {
       const double t = double(j) / n;
       const Vec3 p = xa + t * d;
-      BodySkin::Sample& state = s.samples[s.sample_offset[g] + std::size_t(j)];
+      BodySkin::Sample& state = sample_state(j);
       const bool was_in = !dry && state.pass == s.pass - 1;
-      const auto hit = sample_depth(p, was_in ? &state : nullptr);
+      Hit hit;
+      if (j == 0 && end_taken[0]) {
+        hit = end_hit[0];
+      } else if (j == n && end_taken[1]) {
+        hit = end_hit[1];
+      } else {
+        hit = sample_depth(p, was_in ? &state : nullptr, -1);
+        if (end_on && !(was_in && state.face == 0)) hit.depth = -1;  // behind a pressed end
+      }
       if (dry) {
         if (hit.depth > start.first) start = {hit.depth, g};
         continue;
+      }
+      // A point comes in no deeper than it and the skin can have closed in during the last
+      // step; what it is found deeper than that is an offset it keeps while inside and that
+      // never presses (LS-DYNA's "ignore initial penetration", applied to every point coming
+      // in): a point that appears deep inside, past a box's edge where the broad phase had
+      // left it out or behind a sphere's pressed end, would otherwise push with energy nothing
+      // supplied.
+      if (was_in) {
+        hit.depth -= state.offset;
+      } else if (hit.depth > entry_limit) {
+        state.offset = hit.depth - entry_limit;
+        hit.depth = entry_limit;
+      } else {
+        state.offset = 0;
       }
       if (hit.depth > 0) {
         state.pass = s.pass;
@@ -495,14 +565,19 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
     // (half its radius apart) may straddle: that point sets the member's force too (the stop
     // of a sphere on a bar depended on where the bar's samples fell, by up to 3.5 %). Its
     // state is the nearest sample's.
-    if (s.sphere && !dry && L > 0) {
+    if (s.sphere && L > 0 && !end_on) {
       const double tc =
           std::clamp((centre - xa).dot(d) / (L * L), std::max(t0, 0.0), std::min(t1, 1.0));
       const int nearest = std::clamp(int(std::lround(tc * n)), 0, n);
       const BodySkin::Sample& near_state = s.samples[s.sample_offset[g] + std::size_t(nearest)];
       // (Its pass is this one's when the nearest sample was inside now; it was inside before.)
       const bool held = near_state.pass >= s.pass - 1 && near_state.pass >= 0;
-      const auto hit = sample_depth(xa + tc * d, held ? &near_state : nullptr);
+      auto hit = sample_depth(xa + tc * d, !dry && held ? &near_state : nullptr, -1);
+      if (dry) {
+        if (hit.depth > start.first) start = {hit.depth, g};
+        continue;
+      }
+      hit.depth = held ? hit.depth - near_state.offset : std::min(hit.depth, entry_limit);
       Deepest& best = deepest[seg.member];
       if (hit.depth > best.depth) best = {hit.depth, g, tc, hit.normal, 0.0};
     }

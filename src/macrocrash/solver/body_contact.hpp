@@ -56,6 +56,7 @@ struct BodySkin {
     long pass = -1;  // the last pass (body_contact call) it was inside at
     int face = -1;   // a box's: 2 axis + 0 (outward normal +axis) or 1 (-axis)
     Vec3 normal = Vec3::Zero();
+    double offset = 0;  // mm: how much deeper it came in than it could have moved (not pressed)
   };
   std::vector<Sample> samples;
   long pass = 0;
