@@ -531,6 +531,37 @@ TEST(BodyContact, ASphereMeetingABarEndOnPressesItsFlatEnd) {
   }
 }
 
+TEST(BodyContact, ATurningBoxOnASquareBarMakesNoEnergy) {
+  // A 1,000 kg cube (half size 100) at 1 m/s, turning at 0.002 rad/ms, onto a fixed 20 x 20 mm
+  // bar: as the cube turns, the bar's section reaches 10 to 14.1 mm towards its face, and the
+  // force must act where the section reaches (its corner), or that change takes work with no
+  // moment to pay for it: at the centre line the skin gave back 24 J more than it took (wall
+  // energy -24.4 J of 513). The skin unloads as it loaded (default stiffness): the wall's
+  // energy ends between 0 and what friction-free crushing can keep.
+  const auto m = testing::model_from(
+      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+      "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
+      "nodes: {1: [0, 0, -300], 2: [0, 0, 300], 10: [106, 0, 0], 11: [116, 0, 0]}\n"
+      "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false, orientation: "
+      "[1, 0, 0]}]\n"
+      "fixed: [{nodes: [1, 2], dofs: all}]\n"
+      "rigid_bodies:\n"
+      "  - {name: sled, nodes: [10, 11], mass: 1000 kg, inertia: [6666666.667, 6666666.667, "
+      "6666666.667], centre: [111, 0, 0],\n"
+      "     contact: {box: {centre: [111, 0, 0], half_sizes: [100, 100, 100]}, crush: [[0, 0], "
+      "[10 mm, 1 kN], [100 mm, 10 kN]]}}\n"
+      "initial_velocity: [{nodes: [10], velocity: [-1 m/s, 0, 0], angular: [0, 0, 0.002]}]\n"
+      "control: {end_time: 300}\n",
+      "turning_box");
+  Simulation sim(m);
+  const double worst = testing::run_to(sim, 300);
+  const auto e = sim.energies();
+  std::printf("measured: wall %.3f J, kinetic %.3f J of %.3f\n", e.wall, e.kinetic, e.initial);
+  EXPECT_GT(e.wall, -0.5);
+  EXPECT_LT(e.kinetic, e.initial + 0.5);
+  EXPECT_LT(worst, 0.01);
+}
+
 TEST(BodyContact, ACrushedSkinReboundingOffAFiniteFloorLandsOnItAgain) {
   // A 100 kg box at 5 m/s, pushed down by 20 kN, crushes its skin 48.7 mm into a 2 x 2 m floor,
   // springs back off it and lands again: on a finite floor as on an infinite one, impulse for

@@ -392,7 +392,10 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
         double depth;
         Vec3 normal;
         int face;
-      } hit{-std::numeric_limits<double>::infinity(), Vec3::Zero(), -1};
+        Vec3 lever;
+      } hit{-std::numeric_limits<double>::infinity(), Vec3::Zero(), -1, Vec3::Zero()};
+      // The section's reach towards -n.
+      auto reach_towards_sphere = [&](const Vec3& n) { return seg.reach<1>(section, -n)(0); };
       if (s.sphere) {
         // Across (face 0): in the plane of the member's section at p, the sphere's slice there,
         // a disc of radius sqrt(R^2 - s^2) at distance s along the member from the centre,
@@ -410,12 +413,13 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
           const double slice = std::sqrt(slice2);
           if (held && held->face == 0 && across.dot(held->normal) <= 0) {
             hit.normal = held->normal;
-            hit.depth = slice + seg.reach<1>(section, -hit.normal)(0) - across.dot(hit.normal);
+            hit.depth = slice + reach_towards_sphere(hit.normal) - across.dot(hit.normal);
           } else {
             hit.normal = across / dist;
-            hit.depth = slice + seg.reach<1>(section, -hit.normal)(0) - dist;
+            hit.depth = slice + reach_towards_sphere(hit.normal) - dist;
           }
           hit.face = 0;
+          hit.lever = seg.pressing_point(section, -hit.normal);
         }
         // End on (face 1), at a segment's end: its flat section, a disc of the section's
         // reach, pressed by the sphere beyond it, out from the sphere's centre to the disc's
@@ -429,7 +433,8 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
           if (beyond > 0) {
             const Vec3 lateral = to_centre - beyond * out;
             const double off = lateral.norm();
-            const double disc = off > 0 ? seg.reach<1>(section, lateral / off)(0) : 0.0;
+            std::array<Vec3, 1> rim{Vec3::Zero()};
+            const double disc = off > 0 ? seg.reach<1>(section, lateral / off, &rim)(0) : 0.0;
             const Vec3 gap = -beyond * out - std::max(0.0, off - disc) *
                                                  (off > 0 ? Vec3(lateral / off) : Vec3::Zero());
             const double depth = s.radius - gap.norm();
@@ -440,6 +445,7 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
               hit.depth = depth;
               hit.normal = gap.norm() > 0 ? Vec3(gap / gap.norm()) : Vec3(-out);
               hit.face = 1;
+              hit.lever = off > disc ? rim[0] : Vec3(lateral);  // the rim, or facing the centre
             }
           }
         }
@@ -482,6 +488,7 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
         hit.face = 2 * axis + int(side_of(axis));
       }
       hit.normal = (hit.face % 2 == 0 ? 1.0 : -1.0) * A.col(axis);
+      hit.lever = seg.pressing_point(section, -hit.normal);
       return hit;
     };
     const int n = s.sample_count[g];
@@ -548,7 +555,7 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
         state.normal = hit.normal;
       }
       Deepest& best = deepest[seg.member];
-      if (hit.depth > best.depth) best = {hit.depth, g, t, hit.normal, 0.0};
+      if (hit.depth > best.depth) best = {hit.depth, g, t, hit.normal, 0.0, hit.lever};
       // A sphere's contact with a member is a point, where the member comes deepest (its
       // patch, sqrt(2 R depth) long, is shorter than the samples' spacing): its whole force acts
       // there (below). A box's face loads the length it presses.
@@ -557,7 +564,7 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
         // a node between two elements of a member is sampled by both, once in all, so the
         // share does not depend on how the member is divided.
         const double weight = hit.depth * (j == 0 || j == n ? 0.5 : 1.0) * L / n;
-        inside_.push_back({hit.depth, g, t, hit.normal, weight});
+        inside_.push_back({hit.depth, g, t, hit.normal, weight, hit.lever});
         depth_sum_[seg.member] += weight;
       }
     }
@@ -579,7 +586,7 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
       }
       hit.depth = held ? hit.depth - near_state.offset : std::min(hit.depth, entry_limit);
       Deepest& best = deepest[seg.member];
-      if (hit.depth > best.depth) best = {hit.depth, g, tc, hit.normal, 0.0};
+      if (hit.depth > best.depth) best = {hit.depth, g, tc, hit.normal, 0.0, hit.lever};
     }
   }
   if (dry) return start;
@@ -602,9 +609,11 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
     const double f = force[seg.member] * q.weight / depth_sum_[seg.member];
     if (!(f > 0)) continue;
     const Vec3 F = f * q.normal;
-    const Vec3 p = (1 - q.t) * nodes_.x[seg.a] + q.t * nodes_.x[seg.b];
-    push_contact(seg.a, nodes_.x[seg.a], (1 - q.t) * F);
-    push_contact(seg.b, nodes_.x[seg.b], q.t * F);
+    // At the section's point that presses: the nodes take the force by the lever rule along
+    // the segment, and its moment about the centre line likewise.
+    const Vec3 p = (1 - q.t) * nodes_.x[seg.a] + q.t * nodes_.x[seg.b] + q.lever;
+    push_contact(seg.a, nodes_.x[seg.a] + q.lever, (1 - q.t) * F);
+    push_contact(seg.b, nodes_.x[seg.b] + q.lever, q.t * F);
     on_body -= F;
     moment_on_body -= (p - nodes_.x[k]).cross(F);
   }
@@ -615,9 +624,9 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
     const Deepest& best = deepest[mbr];
     const ContactSegment& seg = segments_[best.segment];
     const Vec3 F = force[mbr] * best.normal;
-    const Vec3 p = (1 - best.t) * nodes_.x[seg.a] + best.t * nodes_.x[seg.b];
-    push_contact(seg.a, nodes_.x[seg.a], (1 - best.t) * F);
-    push_contact(seg.b, nodes_.x[seg.b], best.t * F);
+    const Vec3 p = (1 - best.t) * nodes_.x[seg.a] + best.t * nodes_.x[seg.b] + best.lever;
+    push_contact(seg.a, nodes_.x[seg.a] + best.lever, (1 - best.t) * F);
+    push_contact(seg.b, nodes_.x[seg.b] + best.lever, best.t * F);
     on_body -= F;
     moment_on_body -= (p - nodes_.x[k]).cross(F);
   }
