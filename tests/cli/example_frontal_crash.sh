@@ -6,7 +6,7 @@
 # frontal: the pulse within what mid-size sedans show in the 56 km/h full-width test (dynamic
 # crush 550-750 mm, 60-90 ms to zero velocity, CFC 60 peak 30-50 g; a sanity range, not a
 # validation), left and right alike within 1 %. Offset: the struck (right) side's rail takes
-# at least five times what the other one does ("mainly", issue 12 §5: 13.7 times today; the
+# at least five times what the other one does ("mainly", issue 12 §5: 19.8 times today; the
 # ratio moved from 14.5 to 10.5 with the step changes of session 10, and between 7.9 and 10.1 with
 # the global step estimate of session 11: how the struck side's load splits between its members moves with
 # the step, the c.g. figures do not). Angled: the left side, which strikes first, takes more, a
@@ -97,9 +97,9 @@ done <<<"$check"
 
 # The same full frontal with a step a third shorter (dt_scale 0.6 instead of 0.9), and stepped
 # with every element every step (subcycling off): a result either moved would be the time
-# integration's, not the structure's. Measured (session 15): dynamic crush 624.5 / 622.5 / 624.9
-# mm, CFC 60 peak 43.55 / 43.15 / 43.42 g, OLC 26.88 / 27.04 / 26.87 g, each part's energy within
-# 3 % (the upper load path's 2.98 % without subcycling; 390 J, within 0.5 % of the whole). Held
+# integration's, not the structure's. Measured (session 15): dynamic crush 624.0 / 625.0 / 625.1
+# mm, CFC 60 peak 42.82 / 42.76 / 42.88 g, OLC 26.93 / 26.79 / 26.85 g, each part's energy within
+# 3 % but the upper load path's without subcycling, 3.39 % (500 J, within 0.5 % of the whole). Held
 # to: crush and OLC within 1 %, CFC 60 peak within 2 %, every part that takes more than 1 kJ
 # within 3 %, of the whole structure's part energy within 0.5 %. The subcycled run skips a fifth
 # to a half of the SuperBeams' updates (39.5 % measured).
@@ -124,8 +124,8 @@ if name == "every-step":
         if not 20 <= sc["updates_saved_percent"] <= 50: p.append(f"updates saved {sc['updates_saved_percent']:.1f} %")
         if sum(sc["elements_at_level"]) != 90: p.append(f"levels {sc['elements_at_level']} are not the 90 SuperBeams")
         if not sc["element_updates"] < sc["element_updates_every_step"]: p.append("no update skipped")
-# (OLC at dt_scale 0.9 / 0.6 / 0.45: 26.88 / 27.04 / 26.91 g; it reads the velocity's shape over
-# 60 ms, which the powertrain's pitch against the wall, 37-43 degrees, moves a little.)
+# (OLC at dt_scale 0.9 / 0.6 / 0.45: 26.93 / 26.79 / 26.93 g; it reads the velocity's shape over
+# 60 ms, which the powertrain's pitch against the wall, up to 16 degrees, moves a little.)
 for key, tol in [("dynamic_crush_mm", 0.01), ("olc_g", 0.02), ("peak_deceleration_cfc60_g", 0.02)]:
     x, y = a["crash"][key], b["crash"][key]
     if abs(y / x - 1) > tol: p.append(f"{key} {x:.2f} and {y:.2f}")

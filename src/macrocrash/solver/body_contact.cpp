@@ -379,10 +379,11 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
     const std::array<Vec3, 2> section = seg.section_axes(nodes_.R[seg.a], nodes_.R[seg.b]);
     // Towards the box's centre from a face with outward normal +A_i (first) and -A_i.
     std::array<Vec3, 2> box_reach{};
+    std::array<Vec3, 6> box_press{};  // where it presses towards -A_0, -A_1, -A_2, +A_0, ...
     if (!s.sphere) {
       Eigen::Matrix<double, 3, 6> directions;
       directions << -A, A;
-      const Eigen::Matrix<double, 6, 1> r = seg.reach<6>(section, directions);
+      const Eigen::Matrix<double, 6, 1> r = seg.reach<6>(section, directions, &box_press);
       box_reach = {r.head<3>(), r.tail<3>()};
     }
     // How deep the point p of the centre line is, along which normal, and through which face
@@ -488,7 +489,7 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
         hit.face = 2 * axis + int(side_of(axis));
       }
       hit.normal = (hit.face % 2 == 0 ? 1.0 : -1.0) * A.col(axis);
-      hit.lever = seg.pressing_point(section, -hit.normal);
+      hit.lever = box_press[std::size_t(hit.face % 2 == 0 ? axis : 3 + axis)];
       return hit;
     };
     const int n = s.sample_count[g];

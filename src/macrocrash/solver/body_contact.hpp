@@ -101,30 +101,17 @@ struct ContactSegment {
   // The section's reach from the centre line towards each of the directions `columns` (global,
   // one per column), its axes being `axes` (section_axes): the support function of its outline
   // hull in its plane (a component along the member reaches nothing: its ends are flat).
-  // Where the section presses towards `direction`: its hull's point that reaches farthest
-  // (from the centre line, global), the force's point that pays for the reach's change as the
-  // section turns (at the centre line a cube turning on a square bar made 24 J); points within
-  // a hundredth of the section's size of the farthest share it equally (a flat side presses at
-  // its middle, not at one corner).
+  // Where the section presses towards `direction` (reach, with `lever`).
   Vec3 pressing_point(const std::array<Vec3, 2>& axes, const Vec3& direction) const {
-    const double ay = direction.dot(axes[0]), az = direction.dot(axes[1]);
-    double most = -std::numeric_limits<double>::infinity(), size = 0;
-    for (const auto& [y, z] : hull) {
-      most = std::max(most, y * ay + z * az);
-      size = std::max(size, std::hypot(y, z));
-    }
-    Vec3 sum = Vec3::Zero();
-    int count = 0;
-    for (const auto& [y, z] : hull)
-      if (y * ay + z * az >= most - 0.01 * size) {
-        sum += y * axes[0] + z * axes[1];
-        ++count;
-      }
-    return count > 0 && most > 0 ? Vec3(sum / count) : Vec3::Zero();
+    std::array<Vec3, 1> at;
+    reach<1>(axes, direction, &at);
+    return at[0];
   }
-  // With `lever`, also where: the outline point that reaches so far, from the centre line
-  // (global), per direction (the force acts there: at the centre line a turning section's
-  // changing reach took work with no moment to pay for it).
+  // With `lever`, also where it presses, per direction: the hull's point that reaches
+  // farthest (from the centre line, global), the force's point that pays for the reach's change
+  // as the section turns (at the centre line a cube turning on a square bar made 24 J); points
+  // within a hundredth of the section's radius of the farthest share it equally (a flat side
+  // presses at its middle, not at one corner).
   template <int N>
   Eigen::Matrix<double, N, 1> reach(const std::array<Vec3, 2>& axes,
                                     const Eigen::Matrix<double, 3, N>& columns,
@@ -132,21 +119,18 @@ struct ContactSegment {
     const Eigen::Matrix<double, N, 1> along_y = columns.transpose() * axes[0];
     const Eigen::Matrix<double, N, 1> along_z = columns.transpose() * axes[1];
     Eigen::Matrix<double, N, 1> most = Eigen::Matrix<double, N, 1>::Zero();
-    std::array<std::size_t, N> at;
-    at.fill(hull.size());
-    for (std::size_t h = 0; h < hull.size(); ++h) {
-      const auto& [y, z] = hull[h];
-      for (int k = 0; k < N; ++k)
-        if (const double v = y * along_y(k) + z * along_z(k); v > most(k)) {
-          most(k) = v;
-          at[std::size_t(k)] = h;
-        }
-    }
+    for (const auto& [y, z] : hull) most = most.cwiseMax(y * along_y + z * along_z);
     if (lever)
       for (int k = 0; k < N; ++k) {
-        const std::size_t h = at[std::size_t(k)];
-        (*lever)[std::size_t(k)] =
-            h < hull.size() ? Vec3(hull[h][0] * axes[0] + hull[h][1] * axes[1]) : Vec3::Zero();
+        Vec3 sum = Vec3::Zero();
+        int count = 0;
+        if (most(k) > 0)
+          for (const auto& [y, z] : hull)
+            if (y * along_y(k) + z * along_z(k) >= most(k) - 0.01 * radius) {
+              sum += y * axes[0] + z * axes[1];
+              ++count;
+            }
+        (*lever)[std::size_t(k)] = count > 0 ? Vec3(sum / count) : Vec3::Zero();
       }
     return most;
   }
