@@ -17,6 +17,25 @@ namespace {
 
 using solver::Simulation;
 
+// Steel and a 20 x 20 mm bar section, the members most of these models press.
+const std::string kSteelBar20 =
+    "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+    "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n";
+
+// Runs a model with one rigid body to its end time: the body's skin's deepest crush, where
+// its centre ends and how fast, and the worst energy balance error.
+struct BodyRun {
+  double crush;
+  solver::Vec3 position, velocity;
+  double worst;
+};
+BodyRun run_body(const model::Model& m, double end_time) {
+  Simulation sim(m);
+  const double worst = testing::run_to(sim, end_time);
+  const std::size_t k = sim.rigid_body_node(0);
+  return {sim.body_skins()[0].record.max_crush, sim.nodes().x[k], sim.nodes().v[k], worst};
+}
+
 TEST(BodyContact, BoxDroppedOnAWallStopsAtTheCrushDistance) {
   // 100 kg at 5 m/s, its box's bottom face on the floor: a skin of 50 kN after 1 mm takes
   // 1250 J in 1/2 * 50 * 1 + 50 (d - 1), d = 25.5 mm. Unloading at the curve's 50 kN/mm gives back
@@ -91,10 +110,8 @@ struct Pushed {
 Pushed push_cross_member(const std::string& contact, int y, const std::string& name) {
   const std::string at = std::to_string(y);
   const auto m = testing::model_from(
-      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
-      "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
-      "nodes: {1: [0, -300, 0], 2: [0, 300, 0], 10: [45, " +
-          at + ", 0], 11: [65, " + at +
+      kSteelBar20 + "nodes: {1: [0, -300, 0], 2: [0, 300, 0], 10: [45, " + at + ", 0], 11: [65, " +
+          at +
           ", 0]}\n"
           "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: 6, plastic: "
           "false}]\n"
@@ -356,10 +373,9 @@ TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
   // and pulled the resultant to y = 25.7.
   for (int n : {2, 3, 6}) {
     const auto m = testing::model_from(
-        "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
-        "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
-        "nodes: {1: [0, -300, 0], 2: [0, 300, 0], 10: [41, 30, 0], 11: [61, 30, 0]}\n"
-        "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: " +
+        kSteelBar20 +
+            "nodes: {1: [0, -300, 0], 2: [0, 300, 0], 10: [41, 30, 0], 11: [61, 30, 0]}\n"
+            "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: " +
             std::to_string(n) +
             ", plastic: false}]\n"
             "rigid_bodies:\n"
@@ -400,12 +416,7 @@ TEST(BodyContact, AMemberIsThePrismOfItsSectionWithFlatEnds) {
   for (const Case& c : {Case{"1: [45, -300, 0], 2: [45, 300, 0]", 50.0},
                         Case{"1: [45, 0, 0], 2: [645, 0, 0]", 0.0}}) {
     const auto m = testing::model_from(
-        std::string("materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 "
-                    "MPa}}\n"
-                    "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: "
-                    "steel}}\n"
-                    "nodes: {") +
-            c.nodes +
+        kSteelBar20 + std::string("nodes: {") + c.nodes +
             ", 10: [-16, 0, 0], 11: [4, 0, 0]}\n"
             "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: 4, plastic: "
             "false}]\n"
@@ -437,28 +448,24 @@ TEST(BodyContact, AMemberDeepInABoxIsPushedOutThroughTheFaceItCameIn) {
   // line was 20 mm into the box it was nearer the box's side faces than its front: pushed out
   // sideways from 30 mm, the skin unloaded and the body went through the bar.
   const auto m = testing::model_from(
-      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
-      "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
-      "nodes: {1: [0, 0, -150], 2: [0, 0, 150], 10: [101, 0, 0], 11: [121, 0, 0]}\n"
-      "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false}]\n"
-      "fixed: [{nodes: [1, 2], dofs: [x, y, z, rx, ry, rz]}]\n"
-      "rigid_bodies:\n"
-      "  - {name: sled, nodes: [10, 11], mass: 1000 kg, inertia: [1e9, 1e9, 1e9],\n"
-      "     contact: {box: {centre: [111, 0, 0], half_sizes: [100, 20, 200]},\n"
-      "               crush: [[0, 0], [10 mm, 1 kN], [100 mm, 10 kN]]}}\n"
-      "initial_velocity: [{nodes: [10, 11], velocity: [-1 m/s, 0, 0]}]\n"
-      "control: {end_time: 300}\n",
+      kSteelBar20 +
+          "nodes: {1: [0, 0, -150], 2: [0, 0, 150], 10: [101, 0, 0], 11: [121, 0, 0]}\n"
+          "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false}]\n"
+          "fixed: [{nodes: [1, 2], dofs: [x, y, z, rx, ry, rz]}]\n"
+          "rigid_bodies:\n"
+          "  - {name: sled, nodes: [10, 11], mass: 1000 kg, inertia: [1e9, 1e9, 1e9],\n"
+          "     contact: {box: {centre: [111, 0, 0], half_sizes: [100, 20, 200]},\n"
+          "               crush: [[0, 0], [10 mm, 1 kN], [100 mm, 10 kN]]}}\n"
+          "initial_velocity: [{nodes: [10, 11], velocity: [-1 m/s, 0, 0]}]\n"
+          "control: {end_time: 300}\n",
       "deep_member");
-  Simulation sim(m);
-  const double worst = testing::run_to(sim, 300);
-  const std::size_t k = sim.rigid_body_node(0);
-  const double crush = sim.body_skins()[0].record.max_crush;
-  std::printf("measured: deepest %.3f mm, body at x = %.2f, v = %.4f m/s, y = %.2e mm\n", crush,
-              sim.nodes().x[k].x(), sim.nodes().v[k].x(), sim.nodes().x[k].y());
-  EXPECT_NEAR(crush, 100, 0.5);
-  EXPECT_GT(sim.nodes().v[k].x(), 0);  // rebounding, not through
-  EXPECT_NEAR(sim.nodes().x[k].y(), 0, 1e-6);
-  EXPECT_LT(worst, 0.01);
+  const BodyRun r = run_body(m, 300);
+  std::printf("measured: deepest %.3f mm, body at x = %.2f, v = %.4f m/s, y = %.2e mm\n", r.crush,
+              r.position.x(), r.velocity.x(), r.position.y());
+  EXPECT_NEAR(r.crush, 100, 0.5);
+  EXPECT_GT(r.velocity.x(), 0);  // rebounding, not through
+  EXPECT_NEAR(r.position.y(), 0, 1e-6);
+  EXPECT_LT(r.worst, 0.01);
 }
 
 TEST(BodyContact, AMemberStartingInsideASkinIsRefused) {
@@ -468,10 +475,8 @@ TEST(BodyContact, AMemberStartingInsideASkinIsRefused) {
   // nothing supplied). 1 mm clear it is accepted.
   auto model = [](const std::string& centre) {
     return testing::model_from(
-        "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
-        "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
-        "nodes: {1: [45, -300, 0], 2: [45, 300, 0], 10: [" +
-            centre + ", -10, 0], 11: [" + centre +
+        kSteelBar20 + "nodes: {1: [45, -300, 0], 2: [45, 300, 0], 10: [" + centre +
+            ", -10, 0], 11: [" + centre +
             ", 10, 0]}\n"
             "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false}]\n"
             "rigid_bodies:\n"
@@ -501,12 +506,8 @@ TEST(BodyContact, ASphereMeetingABarEndOnPressesItsFlatEnd) {
   // direction to push the bar's end and pushed it sideways, making 1.4 kJ on the axis.
   for (const char* off : {"0", "1", "5"}) {
     const auto m = testing::model_from(
-        std::string("materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 "
-                    "MPa}}\n"
-                    "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: "
-                    "steel}}\n"
-                    "nodes: {1: [-300, 0, 0], 2: [0, 0, 0], 10: [31, ") +
-            off + ", 0], 11: [51, " + off +
+        kSteelBar20 + std::string("nodes: {1: [-300, 0, 0], 2: [0, 0, 0], 10: [31, ") + off +
+            ", 0], 11: [51, " + off +
             ", 0]}\n"
             "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false}]\n"
             "fixed: [{nodes: [1, 2], dofs: all}]\n"
@@ -518,16 +519,13 @@ TEST(BodyContact, ASphereMeetingABarEndOnPressesItsFlatEnd) {
             "initial_velocity: [{nodes: [10, 11], velocity: [-1 m/s, 0, 0]}]\n"
             "control: {end_time: 20}\n",
         "sphere_end_on");
-    Simulation sim(m);
-    const double worst = testing::run_to(sim, 20);
-    const std::size_t k = sim.rigid_body_node(0);
-    const double crush = sim.body_skins()[0].record.max_crush;
-    std::printf("measured: %s mm off: crush %.4f mm, leaves at (%.4f, %.4f) m/s\n", off, crush,
-                sim.nodes().v[k].x(), sim.nodes().v[k].y());
-    EXPECT_NEAR(crush, std::sqrt(10.0), 0.01);
-    EXPECT_NEAR(sim.nodes().v[k].x(), 1.0, 0.01);
-    EXPECT_NEAR(sim.nodes().v[k].y(), 0.0, 1e-6);
-    EXPECT_LT(worst, 0.01);
+    const BodyRun r = run_body(m, 20);
+    std::printf("measured: %s mm off: crush %.4f mm, leaves at (%.4f, %.4f) m/s\n", off, r.crush,
+                r.velocity.x(), r.velocity.y());
+    EXPECT_NEAR(r.crush, std::sqrt(10.0), 0.01);
+    EXPECT_NEAR(r.velocity.x(), 1.0, 0.01);
+    EXPECT_NEAR(r.velocity.y(), 0.0, 1e-6);
+    EXPECT_LT(r.worst, 0.01);
   }
 }
 
@@ -539,19 +537,18 @@ TEST(BodyContact, ATurningBoxOnASquareBarMakesNoEnergy) {
   // energy -24.4 J of 513). The skin unloads as it loaded (default stiffness): the wall's
   // energy ends between 0 and what friction-free crushing can keep.
   const auto m = testing::model_from(
-      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
-      "sections: {bar: {shape: solid_rectangle, width: 20, height: 20, material: steel}}\n"
-      "nodes: {1: [0, 0, -300], 2: [0, 0, 300], 10: [106, 0, 0], 11: [116, 0, 0]}\n"
-      "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false, orientation: "
-      "[1, 0, 0]}]\n"
-      "fixed: [{nodes: [1, 2], dofs: all}]\n"
-      "rigid_bodies:\n"
-      "  - {name: sled, nodes: [10, 11], mass: 1000 kg, inertia: [6666666.667, 6666666.667, "
-      "6666666.667], centre: [111, 0, 0],\n"
-      "     contact: {box: {centre: [111, 0, 0], half_sizes: [100, 100, 100]}, crush: [[0, 0], "
-      "[10 mm, 1 kN], [100 mm, 10 kN]]}}\n"
-      "initial_velocity: [{nodes: [10], velocity: [-1 m/s, 0, 0], angular: [0, 0, 0.002]}]\n"
-      "control: {end_time: 300}\n",
+      kSteelBar20 +
+          "nodes: {1: [0, 0, -300], 2: [0, 0, 300], 10: [106, 0, 0], 11: [116, 0, 0]}\n"
+          "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, plastic: false, orientation: "
+          "[1, 0, 0]}]\n"
+          "fixed: [{nodes: [1, 2], dofs: all}]\n"
+          "rigid_bodies:\n"
+          "  - {name: sled, nodes: [10, 11], mass: 1000 kg, inertia: [6666666.667, 6666666.667, "
+          "6666666.667], centre: [111, 0, 0],\n"
+          "     contact: {box: {centre: [111, 0, 0], half_sizes: [100, 100, 100]}, crush: [[0, 0], "
+          "[10 mm, 1 kN], [100 mm, 10 kN]]}}\n"
+          "initial_velocity: [{nodes: [10], velocity: [-1 m/s, 0, 0], angular: [0, 0, 0.002]}]\n"
+          "control: {end_time: 300}\n",
       "turning_box");
   Simulation sim(m);
   const double worst = testing::run_to(sim, 300);

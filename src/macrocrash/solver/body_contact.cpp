@@ -395,8 +395,6 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
         int face;
         Vec3 lever;
       } hit{-std::numeric_limits<double>::infinity(), Vec3::Zero(), -1, Vec3::Zero()};
-      // The section's reach towards -n.
-      auto reach_towards_sphere = [&](const Vec3& n) { return seg.reach<1>(section, -n)(0); };
       if (s.sphere) {
         // Across (face 0): in the plane of the member's section at p, the sphere's slice there,
         // a disc of radius sqrt(R^2 - s^2) at distance s along the member from the centre,
@@ -411,16 +409,13 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
         const double slice2 = s.radius * s.radius - along * along;
         const double dist = across.norm();
         if (slice2 > 0 && dist > 0) {
-          const double slice = std::sqrt(slice2);
-          if (held && held->face == 0 && across.dot(held->normal) <= 0) {
-            hit.normal = held->normal;
-            hit.depth = slice + reach_towards_sphere(hit.normal) - across.dot(hit.normal);
-          } else {
-            hit.normal = across / dist;
-            hit.depth = slice + reach_towards_sphere(hit.normal) - dist;
-          }
+          const bool past_axis = held && held->face == 0 && across.dot(held->normal) <= 0;
+          hit.normal = past_axis ? held->normal : Vec3(across / dist);
+          std::array<Vec3, 1> presses;
+          hit.depth = std::sqrt(slice2) + seg.reach<1>(section, -hit.normal, &presses)(0) -
+                      (past_axis ? across.dot(hit.normal) : dist);
           hit.face = 0;
-          hit.lever = seg.pressing_point(section, -hit.normal);
+          hit.lever = presses[0];
         }
         // End on (face 1), at a segment's end: its flat section, a disc of the section's
         // reach, pressed by the sphere beyond it, out from the sphere's centre to the disc's
@@ -577,7 +572,7 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
       const double tc =
           std::clamp((centre - xa).dot(d) / (L * L), std::max(t0, 0.0), std::min(t1, 1.0));
       const int nearest = std::clamp(int(std::lround(tc * n)), 0, n);
-      const BodySkin::Sample& near_state = s.samples[s.sample_offset[g] + std::size_t(nearest)];
+      const BodySkin::Sample& near_state = sample_state(nearest);
       // (Its pass is this one's when the nearest sample was inside now; it was inside before.)
       const bool held = near_state.pass >= s.pass - 1 && near_state.pass >= 0;
       auto hit = sample_depth(xa + tc * d, !dry && held ? &near_state : nullptr, -1);
@@ -603,34 +598,28 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
     s.record.max_crush = std::max(s.record.max_crush, best.depth);
     if (best.depth > 0) s.record.peak = std::max(s.record.peak, force[mbr]);
   }
-  // The body takes the samples' forces as one resultant about its centre.
+  // The body takes the points' forces as one resultant about its centre.
   Vec3 on_body = Vec3::Zero(), moment_on_body = Vec3::Zero();
-  for (const SamplePoint& q : inside_) {
+  // Force F at point q, at the section's point that presses: the nodes take it by the lever
+  // rule along the segment, and its moment about the centre line likewise.
+  auto press = [&](const SamplePoint& q, const Vec3& F) {
     const ContactSegment& seg = segments_[q.segment];
-    const double f = force[seg.member] * q.weight / depth_sum_[seg.member];
-    if (!(f > 0)) continue;
-    const Vec3 F = f * q.normal;
-    // At the section's point that presses: the nodes take the force by the lever rule along
-    // the segment, and its moment about the centre line likewise.
     const Vec3 p = (1 - q.t) * nodes_.x[seg.a] + q.t * nodes_.x[seg.b] + q.lever;
     push_contact(seg.a, nodes_.x[seg.a] + q.lever, (1 - q.t) * F);
     push_contact(seg.b, nodes_.x[seg.b] + q.lever, q.t * F);
     on_body -= F;
     moment_on_body -= (p - nodes_.x[k]).cross(F);
+  };
+  for (const SamplePoint& q : inside_) {
+    const std::size_t mbr = segments_[q.segment].member;
+    const double f = force[mbr] * q.weight / depth_sum_[mbr];
+    if (f > 0) press(q, f * q.normal);
   }
   // A sphere's member, or a box's whose deepest point alone is inside (round-off): the force
   // acts at the deepest point.
-  for (std::size_t mbr = 0; mbr < s.members.size(); ++mbr) {
-    if (!(force[mbr] > 0) || depth_sum_[mbr] > 0) continue;
-    const Deepest& best = deepest[mbr];
-    const ContactSegment& seg = segments_[best.segment];
-    const Vec3 F = force[mbr] * best.normal;
-    const Vec3 p = (1 - best.t) * nodes_.x[seg.a] + best.t * nodes_.x[seg.b] + best.lever;
-    push_contact(seg.a, nodes_.x[seg.a] + best.lever, (1 - best.t) * F);
-    push_contact(seg.b, nodes_.x[seg.b] + best.lever, best.t * F);
-    on_body -= F;
-    moment_on_body -= (p - nodes_.x[k]).cross(F);
-  }
+  for (std::size_t mbr = 0; mbr < s.members.size(); ++mbr)
+    if (force[mbr] > 0 && !(depth_sum_[mbr] > 0))
+      press(deepest[mbr], force[mbr] * deepest[mbr].normal);
   nodes_.f[k] += on_body;
   f_wall_[k] += on_body;
   nodes_.m[k] += moment_on_body;

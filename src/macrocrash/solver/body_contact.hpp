@@ -101,12 +101,6 @@ struct ContactSegment {
   // The section's reach from the centre line towards each of the directions `columns` (global,
   // one per column), its axes being `axes` (section_axes): the support function of its outline
   // hull in its plane (a component along the member reaches nothing: its ends are flat).
-  // Where the section presses towards `direction` (reach, with `lever`).
-  Vec3 pressing_point(const std::array<Vec3, 2>& axes, const Vec3& direction) const {
-    std::array<Vec3, 1> at;
-    reach<1>(axes, direction, &at);
-    return at[0];
-  }
   // With `lever`, also where it presses, per direction: the hull's point that reaches
   // farthest (from the centre line, global), the force's point that pays for the reach's change
   // as the section turns (at the centre line a cube turning on a square bar made 24 J); points
