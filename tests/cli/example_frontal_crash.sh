@@ -71,6 +71,12 @@ for case, v0, surfaces in [("full-frontal", 56 / 3.6, {"wall": ((1, 0, 0), (0, 0
         # The rigid block behind the barrier: the struck side's nodes stay in front of its face.
         if parts["front_rail_right"] < 5 * parts["front_rail_left"]:
             p.append(f"struck rail {parts['front_rail_right']:.0f} J, other {parts['front_rail_left']:.0f} J")
+        # The barrier's rigid backing is a solid block (the face's 1000 x 650 mm behind x = -540):
+        # no node gets into it from beside (node 61, the subframe's middle, went 133 mm in before
+        # session 16).
+        inside = [q for q in points(case, None) if q[0] < -540.5 and -1179.5 < q[1] < -180.5
+                  and 200.5 < q[2] < 849.5]
+        if inside: p.append(f"{len(inside)} node states inside the barrier's backing block, e.g. {inside[0]}")
     if case == "angled-30":
         # The wall meets the left side first: its crash box starts crushing first, and its rail
         # takes the most (both boxes end compacted, so their energies are alike).

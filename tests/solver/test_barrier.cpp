@@ -187,6 +187,37 @@ TEST(Barrier, WhatCrushesThroughTheBlockStopsAtItsBacking) {
   }
 }
 
+TEST(Barrier, ItsBackingIsASolidBlockThatHoldsWhatComesAtItsSides) {
+  // The rigid block the barrier stands on is solid: a 10 kg mass that went by beside the 1000 mm
+  // wide face (y = 600) and is 100 mm behind its back (x = -130) when it turns in at 5 m/s
+  // across stops on the block's side y = 500 and slides on at its 2 m/s along -x; its 125 J
+  // across go to the wall, its footprint (gone past the back beside the block) presses no
+  // honeycomb. Before, it went into the block.
+  const auto m = testing::model_from(
+      "nodes: {1: [-130, 600, 0]}\n"
+      "elements: [{type: mass, node: 1, mass: 10 kg}]\n"
+      "initial_velocity: [{nodes: [1], velocity: [-2 m/s, -5 m/s, 0]}]\n"
+      "barriers:\n"
+      "  - {name: odb, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 1000 mm,\n"
+      "     height: 600 mm, depth: 30 mm, plateau_stress: 1 MPa, modulus: 100 MPa,\n"
+      "     densification_strain: 0.8, footprints: [{nodes: [1], width: 100, height: 100}]}\n"
+      "control: {end_time: 60, max_dt: 0.002}\n",
+      "barrier_backing_side");
+  Simulation sim(m);
+  const double worst = testing::run_to(sim, 60);
+  std::printf(
+      "measured: beside the backing: y = %.9f mm, v = (%.6f, %.6f) m/s, wall %.6f J, "
+      "barrier %.6f J\n",
+      sim.nodes().x[0].y(), sim.velocity(0).x(), sim.velocity(0).y(), sim.energies().wall,
+      sim.barriers()[0].record().energy);
+  EXPECT_NEAR(sim.nodes().x[0].y(), 500.0, 1e-9);
+  EXPECT_NEAR(sim.velocity(0).x(), -2.0, 1e-9);
+  EXPECT_NEAR(sim.velocity(0).y(), 0.0, 1e-9);
+  EXPECT_NEAR(sim.energies().wall, 125.0, 1e-6);
+  EXPECT_EQ(sim.barriers()[0].record().peak, 0.0);
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(Barrier, ItsBackingLeavesAPrescribedNodeToItsMotionAndStopsBodiesItMeets) {
   // The tube driven into the 60 mm block at a prescribed 5 m/s on its back node, for 30 ms
   // (150 mm): the backing cannot hold a node whose motion is prescribed, so it leaves it out

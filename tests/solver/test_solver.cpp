@@ -213,18 +213,23 @@ TEST(Solver, RigidBodyStopsOnAKinematicWall) {
 // passes beside it and then slides across behind its plane (velocity (-10, -4, 0) m/s from
 // y = 160: it crosses x = 0 at y = 120, beyond the edge, and is behind the rectangle from
 // y = 100 on). The first stops dead, impulse 10 N s; the others keep their speed.
+// The three masses and the wall, with `wall_extra` added to the wall's keys.
+std::string three_masses_at_a_finite_wall(const std::string& wall_extra) {
+  return "nodes: {1: [10, 0, 0], 2: [10, 120, 0], 3: [100, 160, 0]}\n"
+         "elements: [{id: 1, type: mass, node: 1, mass: 1 kg}, {id: 2, type: mass, node: 2, "
+         "mass: 1 kg},\n"
+         "           {id: 3, type: mass, node: 3, mass: 1 kg}]\n"
+         "initial_velocity: [{nodes: [1, 2], velocity: [-10 m/s, 0, 0]},\n"
+         "                   {nodes: [3], velocity: [-10 m/s, -4 m/s, 0]}]\n"
+         "walls: [{name: block, point: [0, 0, 0], normal: [1, 0, 0], size: [200 mm, 100 mm], "
+         "up: [0, 0, 1]" +
+         wall_extra +
+         "}]\n"
+         "control: {end_time: 30, max_dt: 0.01}\n";
+}
+
 TEST(Solver, AWallOfFiniteSizeStopsOnlyWhatIsInFrontOfIt) {
-  const auto m = testing::model_from(
-      "nodes: {1: [10, 0, 0], 2: [10, 120, 0], 3: [100, 160, 0]}\n"
-      "elements: [{id: 1, type: mass, node: 1, mass: 1 kg}, {id: 2, type: mass, node: 2, mass: 1 "
-      "kg},\n"
-      "           {id: 3, type: mass, node: 3, mass: 1 kg}]\n"
-      "initial_velocity: [{nodes: [1, 2], velocity: [-10 m/s, 0, 0]},\n"
-      "                   {nodes: [3], velocity: [-10 m/s, -4 m/s, 0]}]\n"
-      "walls: [{name: block, point: [0, 0, 0], normal: [1, 0, 0], size: [200 mm, 100 mm], up: "
-      "[0, 0, 1]}]\n"
-      "control: {end_time: 30, max_dt: 0.01}\n",
-      "finite_wall");
+  const auto m = testing::model_from(three_masses_at_a_finite_wall(""), "finite_wall");
   Simulation sim(m);
   const double worst = testing::run_to(sim, 30);
   auto node = [&](int id) { return std::size_t(sim.node_index(id)); };
@@ -236,6 +241,49 @@ TEST(Solver, AWallOfFiniteSizeStopsOnlyWhatIsInFrontOfIt) {
   EXPECT_NEAR(sim.velocity(node(3)).y(), -4.0, 1e-9);
   EXPECT_LT(sim.nodes().x[node(3)].y(), 100 - 1);  // it did go behind the rectangle
   EXPECT_LT(worst, 1e-9);
+}
+
+// The same three masses against the face of a solid block (`solid: true`, the 200 x 100 mm
+// rectangle's prism behind its plane): the third, beside the block and behind its plane, comes
+// at its side y = 100 and stops on it, sliding on along -x at 10 m/s; its 4 m/s across, 8 J,
+// goes to the wall, and the wall's force along its normal is still node 1's alone. With
+// friction 0.3 the side's 4 N s impulse takes 0.3 x 4 m/s = 1.2 m/s off its sliding at once
+// (kinematic Coulomb, one step), and node 1's face has nothing to slide on.
+TEST(Solver, ASolidWallHoldsWhatComesAtItsSides) {
+  for (const double mu : {0.0, 0.3}) {
+    const auto m = testing::model_from(
+        three_masses_at_a_finite_wall(", solid: true, friction: " + std::to_string(mu)),
+        "solid_wall");
+    Simulation sim(m);
+    const double worst = testing::run_to(sim, 30);
+    auto node = [&](int id) { return std::size_t(sim.node_index(id)); };
+    const double slide = 10 - mu * 4;
+    std::printf(
+        "measured: friction %.1f: node 3 at y = %.9f mm, v = (%.6f, %.6f) m/s, wall "
+        "impulse %.6f N s, wall energy %.6f J\n",
+        mu, sim.nodes().x[node(3)].y(), sim.velocity(node(3)).x(), sim.velocity(node(3)).y(),
+        sim.walls()[0].impulse, sim.energies().wall);
+    EXPECT_NEAR(sim.nodes().x[node(1)].x(), 0.0, 1e-9);
+    EXPECT_NEAR(sim.nodes().x[node(2)].x(), 10 - 300, 1e-6);  // beside it in front: passes
+    EXPECT_NEAR(sim.nodes().x[node(3)].y(), 100.0, 1e-9);
+    EXPECT_NEAR(sim.velocity(node(3)).x(), -slide, 1e-9);
+    EXPECT_NEAR(sim.velocity(node(3)).y(), 0.0, 1e-9);
+    EXPECT_NEAR(sim.walls()[0].impulse, 10.0 + mu * 4, 1e-6);
+    EXPECT_NEAR(sim.energies().wall + sim.energies().friction,
+                50 + 0.5 * (100 + 16 - slide * slide), 1e-6);
+    EXPECT_LT(worst, 1e-9);
+  }
+  try {
+    testing::model_from(
+        "nodes: {1: [10, 0, 0]}\nelements: [{type: mass, node: 1, mass: 1 kg}]\n"
+        "control: {end_time: 1}\nwalls: [{point: [0, 0, 0], normal: [1, 0, 0], "
+        "solid: true}]\n",
+        "solid_wall_bad");
+    FAIL() << "a solid wall without a size was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message.find("only a wall with a 'size' is a solid block"), std::string::npos)
+        << e.message;
+  }
 }
 
 TEST(Solver, AWallOfFiniteSizeNeedsKinematicContactAndAnUpAcrossIt) {

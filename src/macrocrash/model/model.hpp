@@ -166,6 +166,9 @@ struct Wall {
   // height (orthogonal to the normal); it meets what lies in front of the rectangle only.
   double width = 0, height = 0;  // 0: infinite
   Vec3 up = Vec3::UnitZ();
+  // A finite wall that is the face of a solid block, the rectangle's prism behind its plane
+  // (a barrier's rigid backing): its sides hold what comes at them too, as the face does.
+  bool solid = false;
   Source source;
 };
 

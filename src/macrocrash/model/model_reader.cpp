@@ -723,7 +723,7 @@ class ModelReader {
       const YAML::Node w = ws[i];
       in_.expect_map(w, key,
                      {"name", "point", "normal", "friction", "velocity", "contact", "nodes",
-                      "surface", "size", "up"});
+                      "surface", "size", "up", "solid"});
       Wall wl;
       wl.name = w["name"] ? in_.string(w["name"], key + ".name") : "wall" + std::to_string(i + 1);
       if (!names.insert(wl.name).second) in_.fail(w["name"], key + ".name", "duplicate wall name");
@@ -770,6 +770,13 @@ class ModelReader {
         wl.up = up.normalized();
       } else if (w["up"]) {
         in_.fail(w["up"], key + ".up", "only a wall with a 'size' has an 'up'");
+      }
+      if (const YAML::Node b = w["solid"]) {
+        const std::string v = in_.string(b, key + ".solid");
+        if (v != "true" && v != "false") in_.fail(b, key + ".solid", "expected true or false");
+        wl.solid = v == "true";
+        if (wl.solid && !w["size"])
+          in_.fail(b, key + ".solid", "only a wall with a 'size' is a solid block");
       }
       wl.source = source(w, key);
       model_.walls.push_back(wl);

@@ -742,6 +742,7 @@ void Simulation::assemble(const model::Model& m) {
     w.width = b.backing.width > 0 ? b.backing.width : b.block.width;
     w.height = b.backing.height > 0 ? b.backing.height : b.block.height;
     w.friction = b.backing.friction;
+    w.solid = true;  // a rigid block: what goes by beside it cannot come in behind its face
     w.nodes = b.nodes;
     w.section_faces = true;
     w.source = b.source;

@@ -105,6 +105,35 @@ void Simulation::gather_chunk(std::size_t c) {
   }
 }
 
+std::optional<Simulation::Wall::Face> Simulation::Wall::solid_face(const Vec3& x0, const Vec3& x1,
+                                                                   double reach_i, double t,
+                                                                   double dt) const {
+  const Vec3 across = spec.up.cross(spec.normal);
+  const std::array<Vec3, 5> normals{spec.normal, across, -across, spec.up, -spec.up};
+  // Each face's distance out of it, positive outside: the front, then the sides.
+  auto out = [&](const Vec3& x, double time) {
+    const Vec3 r = x - spec.point - time * spec.velocity;
+    const double a = r.dot(across), b = r.dot(spec.up);
+    return std::array<double, 5>{r.dot(spec.normal) - reach_i, a - 0.5 * spec.width,
+                                 -a - 0.5 * spec.width, b - 0.5 * spec.height,
+                                 -b - 0.5 * spec.height};
+  };
+  const std::array<double, 5> before = out(x0, t), after = out(x1, t + dt);
+  for (const double d : after)
+    if (d >= 0) return std::nullopt;
+  std::size_t face = 0;
+  double last = -1;  // the fraction of the step at which it crossed the face
+  for (std::size_t f = 0; f < 5; ++f)
+    if (before[f] >= 0)
+      if (const double crossed = before[f] / (before[f] - after[f]); crossed > last) {
+        last = crossed;
+        face = f;
+      }
+  if (last < 0 && before[0] < -(1.0 + (x1 - x0).norm()))
+    face = std::size_t(std::max_element(before.begin() + 1, before.end()) - before.begin());
+  return Face{normals[face], after[face], face != 0};
+}
+
 void Simulation::kick_chunk(std::size_t c) {
   const std::size_t begin = c * kNodeChunk, end = std::min(nodes_.size(), begin + kNodeChunk);
   auto& wall_force = chunk_wall_force_[c];
@@ -140,28 +169,43 @@ void Simulation::kick_chunk(std::size_t c) {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       const model::Wall& wall = walls_[w].spec;
       if (!walls_[w].applies[i] || wall.contact != model::ContactKind::kinematic) continue;
-      if (!walls_[w].meets(nodes_.x[i], walls_[w].reach[i], time_, dt * vp.norm())) continue;
-      const Vec3 n_free = wall.normal.cwiseProduct(free_dirs);
+      // The face that holds it: the wall's plane, or for a solid block also one of its sides
+      // (the block's force along its normal is then the side's friction only).
+      Vec3 n = wall.normal;
+      double gap = 0;
+      bool side = false;
+      if (wall.solid) {
+        const auto face =
+            walls_[w].solid_face(nodes_.x[i], nodes_.x[i] + dt * vp, walls_[w].reach[i], time_, dt);
+        if (!face) continue;
+        n = face->normal;
+        gap = face->gap;
+        side = face->side;
+      } else {
+        if (!walls_[w].meets(nodes_.x[i], walls_[w].reach[i], time_, dt * vp.norm())) continue;
+        gap = (nodes_.x[i] + dt * vp - wall.point - (time_ + dt) * wall.velocity).dot(n) -
+              walls_[w].reach[i];
+        if (gap >= 0) continue;
+      }
+      const Vec3 n_free = n.cwiseProduct(free_dirs);
       const double reach = n_free.squaredNorm();  // normal speed per unit of the impulse
       if (reach < 1e-12) continue;                // cannot reach the wall (checked at assembly)
-      const double gap =
-          (nodes_.x[i] + dt * vp - wall.point - (time_ + dt) * wall.velocity).dot(wall.normal) -
-          walls_[w].reach[i];
-      if (gap >= 0) continue;
       const double dvn = -gap / (dt * reach);
       vp += dvn * n_free;
       const double normal_force = mass * dvn / dta;
-      f_wall_[i] += normal_force * wall.normal;
-      reaction -= normal_force * (wall.normal - n_free);
-      wall_force[w] += normal_force;
+      f_wall_[i] += normal_force * n;
+      reaction -= normal_force * (n - n_free);
+      if (!side) wall_force[w] += normal_force;
       if (wall.friction > 0) {
         const Vec3 vr = vp - wall.velocity;
-        const Vec3 vt = (vr - vr.dot(wall.normal) * wall.normal).cwiseProduct(free_dirs);
+        const Vec3 vt = (vr - vr.dot(n) * n).cwiseProduct(free_dirs);
         const double s = vt.norm();
         if (s > 0) {
           const double dvt = std::min(s, wall.friction * dvn);
           vp -= dvt * vt / s;
-          f_friction_[i] -= mass * dvt / dta * vt / s;
+          const Vec3 friction_force = -mass * dvt / dta * vt / s;
+          f_friction_[i] += friction_force;
+          if (side) wall_force[w] += friction_force.dot(wall.normal);
         }
       }
     }

@@ -10,6 +10,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -178,6 +179,19 @@ class Simulation {
       const double gap = (x - spec.point - t * spec.velocity).dot(spec.normal) - reach_i;
       return covers(x, t) && gap >= -(1.0 + travel);
     }
+    // A solid wall's face that holds a node moving from x0 (time t) to x1 (time t + dt): its
+    // outward normal and the node's distance out of it at x1 (negative: inside the block).
+    // None unless x1 is inside the block, the prism of the rectangle behind the plane (its
+    // front by the node's section reach, its sides by the centre line). A node that came in
+    // this step came through the face it crossed last; one inside at the start is on the front
+    // if that is within its travel (as `meets`), else on the side it is least deep behind.
+    struct Face {
+      Vec3 normal;
+      double gap;
+      bool side;
+    };
+    std::optional<Face> solid_face(const Vec3& x0, const Vec3& x1, double reach_i, double t,
+                                   double dt) const;
   };
   struct RigidBody {
     std::string name;
