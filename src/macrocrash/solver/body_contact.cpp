@@ -379,12 +379,25 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
     const std::array<Vec3, 2> section = seg.section_axes(nodes_.R[seg.a], nodes_.R[seg.b]);
     // Towards the box's centre from a face with outward normal +A_i (first) and -A_i.
     std::array<Vec3, 2> box_reach{};
-    std::array<Vec3, 6> box_press{};  // where it presses towards -A_0, -A_1, -A_2, +A_0, ...
+    // Where it presses towards -A_0, -A_1, -A_2, +A_0, ..., found for a face when a point is
+    // past it (most segments near a box have none, and the search is the reach's cost again).
+    Eigen::Matrix<double, 6, 1> box_most;
+    std::array<Eigen::Matrix<double, 6, 1>, 2> box_along;
+    std::array<Vec3, 6> box_press{};
+    unsigned pressed_found = 0;  // bit k: box_press[k] found
+    auto box_presses = [&](std::size_t k) -> const Vec3& {
+      if (!(pressed_found >> k & 1u)) {
+        box_press[k] = seg.presses(section, box_along[0](Eigen::Index(k)),
+                                   box_along[1](Eigen::Index(k)), box_most(Eigen::Index(k)));
+        pressed_found |= 1u << k;
+      }
+      return box_press[k];
+    };
     if (!s.sphere) {
       Eigen::Matrix<double, 3, 6> directions;
       directions << -A, A;
-      const Eigen::Matrix<double, 6, 1> r = seg.reach<6>(section, directions, &box_press);
-      box_reach = {r.head<3>(), r.tail<3>()};
+      box_most = seg.reach<6>(section, directions, nullptr, &box_along);
+      box_reach = {box_most.head<3>(), box_most.tail<3>()};
     }
     // How deep the point p of the centre line is, along which normal, and through which face
     // of a box; `held`, a point inside at the last pass (its face or direction kept).
@@ -484,7 +497,7 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
         hit.face = 2 * axis + int(side_of(axis));
       }
       hit.normal = (hit.face % 2 == 0 ? 1.0 : -1.0) * A.col(axis);
-      hit.lever = box_press[std::size_t(hit.face % 2 == 0 ? axis : 3 + axis)];
+      if (hit.depth > 0) hit.lever = box_presses(std::size_t(hit.face % 2 == 0 ? axis : 3 + axis));
       return hit;
     };
     const int n = s.sample_count[g];

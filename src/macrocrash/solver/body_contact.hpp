@@ -106,27 +106,35 @@ struct ContactSegment {
   // as the section turns (at the centre line a cube turning on a square bar made 24 J); points
   // within a hundredth of the section's radius of the farthest share it equally (a flat side
   // presses at its middle, not at one corner).
+  // With `along`, also the directions' components along the section's axes, from which
+  // `presses` gives a direction's pressing point later (only for the directions that press).
   template <int N>
-  Eigen::Matrix<double, N, 1> reach(const std::array<Vec3, 2>& axes,
-                                    const Eigen::Matrix<double, 3, N>& columns,
-                                    std::array<Vec3, N>* lever = nullptr) const {
+  Eigen::Matrix<double, N, 1> reach(
+      const std::array<Vec3, 2>& axes, const Eigen::Matrix<double, 3, N>& columns,
+      std::array<Vec3, N>* lever = nullptr,
+      std::array<Eigen::Matrix<double, N, 1>, 2>* along = nullptr) const {
     const Eigen::Matrix<double, N, 1> along_y = columns.transpose() * axes[0];
     const Eigen::Matrix<double, N, 1> along_z = columns.transpose() * axes[1];
     Eigen::Matrix<double, N, 1> most = Eigen::Matrix<double, N, 1>::Zero();
     for (const auto& [y, z] : hull) most = most.cwiseMax(y * along_y + z * along_z);
     if (lever)
-      for (int k = 0; k < N; ++k) {
-        Vec3 sum = Vec3::Zero();
-        int count = 0;
-        if (most(k) > 0)
-          for (const auto& [y, z] : hull)
-            if (y * along_y(k) + z * along_z(k) >= most(k) - 0.01 * radius) {
-              sum += y * axes[0] + z * axes[1];
-              ++count;
-            }
-        (*lever)[std::size_t(k)] = count > 0 ? Vec3(sum / count) : Vec3::Zero();
-      }
+      for (int k = 0; k < N; ++k)
+        (*lever)[std::size_t(k)] = presses(axes, along_y(k), along_z(k), most(k));
+    if (along) *along = {along_y, along_z};
     return most;
+  }
+  // Where the section presses towards a direction with components (along_y, along_z) in its
+  // axes, which it reaches `most` far (reach).
+  Vec3 presses(const std::array<Vec3, 2>& axes, double along_y, double along_z, double most) const {
+    Vec3 sum = Vec3::Zero();
+    int count = 0;
+    if (most > 0)
+      for (const auto& [y, z] : hull)
+        if (y * along_y + z * along_z >= most - 0.01 * radius) {
+          sum += y * axes[0] + z * axes[1];
+          ++count;
+        }
+    return count > 0 ? Vec3(sum / count) : Vec3::Zero();
   }
 };
 
