@@ -504,4 +504,31 @@ PY
     if [ "$verdict" = balanced ]; then ok "$name"; else fail "$name" "exit code 0 but $verdict"; fi ;;
   *) fail "$name" "exit code $rc (want 2, or 0 with a balanced run): $(snippet "$WORK/stiff.err")" ;;
 esac
+
+# A moving kinematic wall meeting a mass at rest gives it the wall's speed in one step: the
+# kinetic energy holds the step's wall work before the ledger books its second half, and that
+# is no runaway (the guard stopped this run with exit 3, "6.75 J ... more than ten times 0.5 J").
+cat >"$WORK/moving-wall.yaml" <<'YAML'
+nodes: {1: [50, 0, -40]}
+elements: [{id: 1, type: mass, node: 1, mass: 1 kg}]
+initial_velocity: [{nodes: [1], velocity: [0, 0, 1 m/s]}]
+walls: [{name: w, point: [0, 0, 0], normal: [1, 0, 0], velocity: [5 m/s, 0, 0]}]
+control: {end_time: 25, max_dt: 0.01}
+output: {nodes: all}
+YAML
+run moving-wall run "$WORK/moving-wall.yaml" -o out-moving-wall --quiet
+if [ "$rc" -ne 0 ]; then
+  fail moving-wall-meets-a-mass "exit code $rc: $(snippet "$WORK/moving-wall.err")"
+else
+  verdict=$("$PY" - "$WORK/out-moving-wall" <<'PY' 2>&1
+import json, sys
+s = json.load(open(sys.argv[1] + "/summary.json"))
+v = s["nodes"]["1"]["velocity_m_per_s"]
+# It takes the wall's 5 m/s and keeps its own 1 m/s along z: 13 J, 12.5 J of it from the wall.
+ok = abs(v[0] - 5) < 1e-9 and abs(v[2] - 1) < 1e-9 and abs(s["energy_J"]["wall"] + 12.5) < 1e-6
+print("ok" if ok else f"velocity {v}, wall energy {s['energy_J']['wall']} J")
+PY
+)
+  if [ "$verdict" = ok ]; then ok moving-wall-meets-a-mass; else fail moving-wall-meets-a-mass "$verdict"; fi
+fi
 finish

@@ -218,6 +218,38 @@ TEST(Barrier, ItsBackingIsASolidBlockThatHoldsWhatComesAtItsSides) {
   EXPECT_LT(worst, 1e-9);
 }
 
+TEST(Barrier, ANodeStartingBesideItWithItsFootprintOverTheFaceIsRefused) {
+  // Beside the 1000 mm face (y = 525) and 20 mm behind it, its 100 x 100 mm footprint a quarter
+  // over the face: the honeycomb would press 2,500 mm^2 at once from nothing (a review's mass
+  // beside a 30 mm block took 113 kN at its first step and stopped the run). Refused; 1 mm in
+  // front of the face it is accepted.
+  for (const bool behind : {true, false}) {
+    const std::string text =
+        "nodes: {1: [" + std::string(behind ? "-20" : "1") +
+        ", 525, 0]}\n"
+        "elements: [{type: mass, node: 1, mass: 10 kg}]\n"
+        "barriers:\n"
+        "  - {name: odb, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 1000 mm,\n"
+        "     height: 600 mm, depth: 450 mm, plateau_stress: 1 MPa, modulus: 100 MPa,\n"
+        "     densification_strain: 0.8, footprints: [{nodes: [1], width: 100, height: 100}]}\n"
+        "control: {end_time: 1}\n";
+    const auto m = testing::model_from(text, "barrier_beside_start");
+    if (!behind) {
+      EXPECT_NO_THROW(Simulation{m});
+      continue;
+    }
+    try {
+      Simulation sim(m);
+      FAIL() << "a footprint starting over the face behind it was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.message.find("node 1 starts beside barrier 'odb' 20 mm behind its face with "
+                               "2500 mm^2 of its footprint over the face"),
+                std::string::npos)
+          << e.message;
+    }
+  }
+}
+
 TEST(Barrier, ItsBackingLeavesAPrescribedNodeToItsMotionAndStopsBodiesItMeets) {
   // The tube driven into the 60 mm block at a prescribed 5 m/s on its back node, for 30 ms
   // (150 mm): the backing cannot hold a node whose motion is prescribed, so it leaves it out

@@ -1,11 +1,13 @@
 // Properties of the explicit engine that any correct implementation has: thread-count
 // independence, conservation of momentum without external forces, exact free fall, rigid-body
 // kinematics and rigid walls that take energy only while nodes press on them.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "macrocrash/core/input_error.hpp"
 #include "macrocrash/solver/simulation.hpp"
@@ -283,6 +285,67 @@ TEST(Solver, ASolidWallHoldsWhatComesAtItsSides) {
   } catch (const InputError& e) {
     EXPECT_NE(e.message.find("only a wall with a 'size' is a solid block"), std::string::npos)
         << e.message;
+  }
+}
+
+// A solid block's side holds what rests on it near the front edge, what crosses the block in
+// one step, and a node that starts on it. (Review of session 16: a node held on a side 0.5 mm
+// behind the front plane of a block turned by 30 degrees was thrown out through the front at
+// 0.5 mm / dt, 36.5 m/s from rest, because rounding left it 1e-14 mm inside; a node crossing a
+// 200 mm block at 300 mm a step passed; a node on a side was refused as 50 mm behind the wall.)
+TEST(Solver, ASolidWallsSidesHoldWhatRestsOnThemAndWhatCrossesInOneStep) {
+  const std::string block =
+      "elements: [{id: 1, type: mass, node: 1, mass: 1 kg}]\n"
+      "walls: [{name: block, point: [0, 0, 0], normal: [NORMAL], size: [200 mm, 100 mm], "
+      "up: [0, 0, 1], solid: true}]\n";
+  auto model = [&](const std::string& normal, const std::string& rest) {
+    std::string b = block;
+    b.replace(b.find("NORMAL"), 6, normal);
+    return b + rest;
+  };
+  {
+    // At rest 0.01 mm off the side of the turned block, 0.5 mm behind its front plane, pulled
+    // onto the side at 981 m/s^2: it lands (0.981 kN x 0.01 mm = 0.00981 J to the wall) and
+    // stays.
+    const double c = std::sqrt(3.0) / 2;
+    const Vec3 normal(c, 0.5, 0), across = Vec3::UnitZ().cross(normal);  // the side a = +100
+    const Vec3 at = -0.5 * normal + 100.01 * across, g = -981 * across;
+    const auto m =
+        testing::model_from(model(fmt::format("{:.17g}, 0.5, 0", c),
+                                  fmt::format("nodes: {{1: [{:.17g}, {:.17g}, 0.11]}}\n"
+                                              "gravity: [{:.17g} m/s^2, {:.17g} m/s^2, 0]\n"
+                                              "control: {{end_time: 30, max_dt: 0.0137}}\n",
+                                              at.x(), at.y(), g.x(), g.y())),
+                            "solid_wall_side_rest");
+    Simulation sim(m);
+    const Vec3 start = sim.nodes().x[0];
+    const double worst = testing::run_to(sim, 30);
+    std::printf("measured: resting on the side: moved %.6f mm, speed %.3g m/s, wall %.6f J\n",
+                (sim.nodes().x[0] - start).norm(), sim.velocity(0).norm(), sim.energies().wall);
+    EXPECT_NEAR((sim.nodes().x[0] - start).norm(), 0.01, 1e-6);
+    EXPECT_LT(sim.velocity(0).norm(), 1e-9);
+    // Gravity's work over the 0.01 mm, as the ledger books it with the mid-step rule, all to
+    // the wall.
+    EXPECT_NEAR(sim.energies().wall, sim.energies().external_work, 1e-12);
+    EXPECT_NEAR(sim.energies().wall, 0.981 * 0.01, 0.03 * 0.981 * 0.01);
+    EXPECT_LT(worst, 1e-9);
+  }
+  // A node at y on the axis-aligned block's side y = 100 and moving across at speed (m/s),
+  // stepped at dt: it ends on the side, at rest, its kinetic energy all the wall's. At 100 m/s
+  // and 3 ms it crosses the 200 mm block in one step; at 1 m/s it starts on the side.
+  for (const auto& [y, speed, dt] : {std::tuple{130.0, 100.0, 3.0}, std::tuple{100.0, 1.0, 0.01}}) {
+    const auto m = testing::model_from(
+        model("1, 0, 0", fmt::format("nodes: {{1: [-50, {}, 0]}}\n"
+                                     "initial_velocity: [{{nodes: [1], velocity: [0, -{} m/s, "
+                                     "0]}}]\n"
+                                     "control: {{end_time: 30, max_dt: {}}}\n",
+                                     y, speed, dt)),
+        "solid_wall_across");
+    Simulation sim(m);
+    testing::run_to(sim, 30);
+    EXPECT_NEAR(sim.nodes().x[0].y(), 100.0, 1e-9) << speed;
+    EXPECT_NEAR(sim.velocity(0).norm(), 0.0, 1e-9) << speed;
+    EXPECT_NEAR(sim.energies().wall, 0.5 * speed * speed, 1e-9 * speed * speed) << speed;
   }
 }
 

@@ -147,8 +147,10 @@ int run(const RunArgs& a) {
         // Central differences near their limit show up to 1 / (1 - (w dt / 2)^2) ~ 5 times the
         // true kinetic energy in the mean of the half steps; ten times all the energy the run
         // was given is a runaway that the balance (whose potential grows to match) misses.
+        // The step's second half is booked with the next step: a kinematic wall's impulse at
+        // that step (a moving wall meeting a slow mass) is in the kinetic energy already.
         const double given = std::abs(e.initial) + std::abs(e.external_work) + std::abs(e.wall) +
-                             std::abs(e.friction);
+                             std::abs(e.friction) + e.pending;
         // (Not at t = 0: the work of the impulse that starts a prescribed velocity is booked
         // with the first step.)
         // A microjoule floor keeps the first steps of a ramped load, whose work the ledger

@@ -774,14 +774,20 @@ void Simulation::assemble(const model::Model& m) {
         w.name.empty() ? std::string("the wall") : "wall '" + w.name + "'";
     for (std::size_t i = 0; i < n_user; ++i) {
       if (!wall.applies[i] || !active_[i] || !wall.covers(nodes_.x[i], 0)) continue;
-      // A node behind the wall would be thrown out of it with energy that nothing supplied.
-      const double gap = (nodes_.x[i] - w.point).dot(w.normal) - wall.reach[i];
+      // A node behind the wall would be thrown out of it with energy that nothing supplied. A
+      // solid block's: a node inside it, by as much as it is behind the face it is nearest
+      // (one on a side is on the block, not in it).
+      double gap = (nodes_.x[i] - w.point).dot(w.normal) - wall.reach[i];
+      if (w.solid) {
+        const auto face = wall.solid_face(nodes_.x[i], nodes_.x[i], wall.reach[i], 0, 0);
+        gap = face ? face->gap : 0.0;
+      }
       if (gap < -1e-6)
         throw error_at(
             w.source,
-            fmt::format("node {} starts {:.4g} mm behind {}{}: move it onto or in "
-                        "front of the wall",
-                        node_ids_[i], -gap, wall_name,
+            fmt::format("node {} starts {:.4g} mm {} {}{}: move it onto or in front of the wall",
+                        node_ids_[i], -gap, w.solid ? "inside the solid block of" : "behind",
+                        wall_name,
                         wall.reach[i] != 0
                             ? fmt::format(" (its section's face, {:.4g} mm from it)", wall.reach[i])
                             : ""));

@@ -269,6 +269,41 @@ void CrushableBarrier::add_node(std::size_t node, const FootprintSource& source,
   swept_.push_back(0);
 }
 
+std::array<int, 4> CrushableBarrier::shift_footprint(const FacePolygon& poly, double a, double b,
+                                                     FacePolygon& shifted) const {
+  shifted = poly;
+  double a0 = std::numeric_limits<double>::infinity(), a1 = -a0, b0 = a0, b1 = -a0;
+  for (Point2& q : shifted) {
+    q = {q[0] + a, q[1] + b};
+    a0 = std::min(a0, q[0]);
+    a1 = std::max(a1, q[0]);
+    b0 = std::min(b0, q[1]);
+    b1 = std::max(b1, q[1]);
+  }
+  const auto [i0, i1] = cell_range(a0, a1, 0);
+  const auto [j0, j1] = cell_range(b0, b1, 1);
+  return {i0, i1, j0, j1};
+}
+
+std::tuple<bool, double, double> CrushableBarrier::footprint_on_face(std::size_t node,
+                                                                     const Vec3& x) const {
+  for (const Candidate& c : nodes_) {
+    if (c.node != node) continue;
+    const auto [a, b, behind] = face_coordinates(x);
+    double area = 0;
+    FacePolygon shifted;
+    for (const FacePolygon& poly : c.footprint) {
+      const auto [i0, i1, j0, j1] = shift_footprint(poly, a, b, shifted);
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) area += covered_fraction(shifted, i, j) * cell_area_;
+    }
+    const double front = spec_.bumper ? spec_.bumper->depth : 0.0, depth = behind + c.reach;
+    const bool presses = depth + front > 1e-6 && std::min(behind, depth) <= spec_.block.depth + 1.0;
+    return {presses && area > 1e-6, area, depth + front};
+  }
+  return {false, 0.0, 0.0};
+}
+
 // A pressing node turns its footprint by at most this angle (rad) before its polygons are taken
 // afresh: their points then stand at most 1e-5 of their distance from the node off where they
 // are. The reach and the leading point follow the rotation every step.
@@ -408,17 +443,7 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
     // face's edge cells is not over honeycomb any more.
     if (std::min(behind, depth[k]) > spec_.block.depth + 1.0) continue;
     for (const FacePolygon& poly : c.footprint) {
-      shifted = poly;
-      double a0 = std::numeric_limits<double>::infinity(), a1 = -a0, b0 = a0, b1 = -a0;
-      for (Point2& q : shifted) {
-        q = {q[0] + a, q[1] + b};
-        a0 = std::min(a0, q[0]);
-        a1 = std::max(a1, q[0]);
-        b0 = std::min(b0, q[1]);
-        b1 = std::max(b1, q[1]);
-      }
-      const auto [i0, i1] = cell_range(a0, a1, 0);
-      const auto [j0, j1] = cell_range(b0, b1, 1);
+      const auto [i0, i1, j0, j1] = shift_footprint(poly, a, b, shifted);
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
           const std::size_t cell = std::size_t(j) * std::size_t(nu_) + std::size_t(i);
@@ -705,6 +730,16 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
                         "or in front of the barrier's face",
                         node_ids_[i], depth, spec.name, spec.bumper ? " (its bumper's face)" : ""));
       barrier.add_node(i, footprint[i], nodes_);
+      // Beside the block with its shadow over the face's edge, as deep as a node pressing it
+      // (not yet past the block's back): pressed at once from nothing (a 10 kg mass 30.5 mm
+      // deep beside a 30 mm block, half its footprint over the face, took 113 kN at the first
+      // step and stopped the run).
+      if (const auto [presses, area, depth] = barrier.footprint_on_face(i, nodes_.x[i]); presses)
+        throw error_at(spec.source,
+                       fmt::format("node {} starts beside barrier '{}' {:.4g} mm behind its face "
+                                   "with {:.4g} mm^2 of its footprint over the face: move it "
+                                   "onto or in front of the barrier's face",
+                                   node_ids_[i], spec.name, depth, area));
     }
     // Bodies with a contact box or sphere meet the barrier with its shadow, at their centre.
     for (std::size_t r = 0; r < m.rigid_bodies.size(); ++r) {

@@ -12,6 +12,7 @@
 #include <array>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -80,6 +81,11 @@ class CrushableBarrier {
 
   // A node that may strike the barrier with what its footprint is made of.
   void add_node(std::size_t node, const FootprintSource& source, const NodeStore& nodes);
+  // Whether node's footprint (a node added) at x presses the face as apply() would (behind its
+  // face, the bumper's where it has one, and not yet past the block's back), and over how much of
+  // the face (mm^2) and how deep: a node beside the block whose shadow overlaps its edge is
+  // pressed there.
+  std::tuple<bool, double, double> footprint_on_face(std::size_t node, const Vec3& x) const;
   // The barrier's forces at the current positions added to nodes.f, the cells updated, and the
   // record's force, impulse (over dta) and energy. contact_mass bounds the ploughing force.
   void apply(NodeStore& nodes, const std::vector<double>& contact_mass, double time, double dta);
@@ -133,6 +139,10 @@ class CrushableBarrier {
   // footprint polygons once the node has turned far enough from where they were taken while it
   // presses (`behind`: its node's depth behind the pressed face, the bumper's where it has one).
   void follow_rotation(Candidate& c, const Mat3& R, double behind);
+  // A footprint polygon moved by (a, b) on the face into `shifted`, and the cells it can
+  // cover: {i0, i1, j0, j1}.
+  std::array<int, 4> shift_footprint(const FacePolygon& poly, double a, double b,
+                                     FacePolygon& shifted) const;
   // Cell range [lo, hi] along one face axis that overlaps [a, b].
   std::array<int, 2> cell_range(double a, double b, int axis) const;
   // The fraction of cell (i, j) that a polygon (face coordinates) covers.

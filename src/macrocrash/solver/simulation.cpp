@@ -119,18 +119,35 @@ std::optional<Simulation::Wall::Face> Simulation::Wall::solid_face(const Vec3& x
                                  -b - 0.5 * spec.height};
   };
   const std::array<double, 5> before = out(x0, t), after = out(x1, t + dt);
-  for (const double d : after)
-    if (d >= 0) return std::nullopt;
+  // The part of the step the node spends inside (every face's distance negative, each linear
+  // in the step's fraction): from the last face it comes in through to the first it goes out
+  // through. A node ending the step inside, or passing through within it (a fast node across a
+  // thin block, or across its edge), is held on the face it came in through; one already inside
+  // at the start (a side it was held on, left 1e-14 mm in by rounding) on the face it is least
+  // deep behind. (From the end position alone and the front within the node's travel, a node
+  // held on a side 0.5 mm behind the front plane was thrown out through the front at
+  // 0.5 mm / dt, and a node crossing a 200 mm block in one step passed.)
+  double enter = 0, leave = 1;
   std::size_t face = 0;
-  double last = -1;  // the fraction of the step at which it crossed the face
-  for (std::size_t f = 0; f < 5; ++f)
-    if (before[f] >= 0)
-      if (const double crossed = before[f] / (before[f] - after[f]); crossed > last) {
-        last = crossed;
+  bool outside_at_start = false;
+  for (std::size_t f = 0; f < 5; ++f) {
+    if (before[f] >= 0) {
+      if (after[f] >= 0) return std::nullopt;  // outside this face all the step
+      outside_at_start = true;
+      if (const double in = before[f] / (before[f] - after[f]); in >= enter) {
+        enter = in;
         face = f;
       }
-  if (last < 0 && before[0] < -(1.0 + (x1 - x0).norm()))
-    face = std::size_t(std::max_element(before.begin() + 1, before.end()) - before.begin());
+    } else if (after[f] >= 0) {
+      leave = std::min(leave, before[f] / (before[f] - after[f]));
+    }
+  }
+  if (!outside_at_start) {
+    if (leave < 1) return std::nullopt;  // inside at the start and out by the end: leaving
+    face = std::size_t(std::max_element(before.begin(), before.end()) - before.begin());
+  } else if (enter >= leave) {
+    return std::nullopt;  // by a corner: never inside all five faces at once
+  }
   return Face{normals[face], after[face], face != 0};
 }
 
@@ -409,18 +426,21 @@ void Simulation::advance() {
 Energies Simulation::energies() const {
   Energies e;
   double shadow = 0;
-  std::array<double, ledger_count> work{};
+  std::array<double, ledger_count> work{}, pending{};
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     if (!active_[i] || rigid_of_[i] >= 0) continue;
     e.kinetic += kinetic_[i];
     shadow += kinetic_shadow_[i];
-    for (int k = 0; k < ledger_count; ++k)
+    for (int k = 0; k < ledger_count; ++k) {
       work[std::size_t(k)] += work_[i][std::size_t(k)] - pending_[i][std::size_t(k)];
+      pending[std::size_t(k)] += pending_[i][std::size_t(k)];
+    }
     e.added_mass += 0.5 * added_node_mass_[i] * nodes_.v[i].squaredNorm() +
                     0.5 * added_node_inertia_[i] * nodes_.w[i].squaredNorm();
   }
   for (const auto& g : groups_)
     for (std::size_t i = 0; i < g->size(); ++i) e.internal += g->internal_energy(i);
+  for (const double p : pending) e.pending += std::abs(p);
   e.external_work = work[external];
   // + 0.0 turns the -0.0 of a negated zero into 0 (no "-0" in the reports).
   e.wall = -work[wall] + 0.0;

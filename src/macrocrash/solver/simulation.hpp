@@ -34,10 +34,13 @@ struct UnstableRun {
 
 struct Energies {
   double kinetic = 0, internal = 0, external_work = 0, wall = 0, damping = 0, friction = 0;
-  double barrier = 0;        // stored and dissipated by crushable barriers
-  double added_mass = 0;     // kinetic energy carried by mass added by scaling (in kinetic)
-  double mass_scaling = 0;   // kinetic energy given to mass added during the run (supplied)
-  double initial = 0;        // total energy at t = 0
+  double barrier = 0;       // stored and dissipated by crushable barriers
+  double added_mass = 0;    // kinetic energy carried by mass added by scaling (in kinetic)
+  double mass_scaling = 0;  // kinetic energy given to mass added during the run (supplied)
+  double initial = 0;       // total energy at t = 0
+  // The work of the last step's second half, which the ledger books with the next step (per
+  // category, in magnitude): what the kinetic energy can already hold that no category shows.
+  double pending = 0;
   double balance_error = 0;  // relative
 };
 
@@ -181,10 +184,10 @@ class Simulation {
     }
     // A solid wall's face that holds a node moving from x0 (time t) to x1 (time t + dt): its
     // outward normal and the node's distance out of it at x1 (negative: inside the block).
-    // None unless x1 is inside the block, the prism of the rectangle behind the plane (its
-    // front by the node's section reach, its sides by the centre line). A node that came in
-    // this step came through the face it crossed last; one inside at the start is on the front
-    // if that is within its travel (as `meets`), else on the side it is least deep behind.
+    // None unless the node is inside the block, the prism of the rectangle behind the plane
+    // (its front by the node's section reach, its sides by the centre line), at the end of the
+    // step or during it. A node that came in this step came through the face it crossed last;
+    // one inside at the start and still at the end is on the face it is least deep behind.
     struct Face {
       Vec3 normal;
       double gap;
