@@ -131,4 +131,64 @@ if case == "sled":
     near("history deceleration at 40 ms (at rest)", float(at(40)["crash_deceleration_g"]), 0.0, 0.01)
 PY
 done
+
+# A wall moving at 10 m/s strikes a 100 kg sled at rest through a 1 kN/mm spring 1 mm ahead of
+# it: read in the wall's frame (frame_velocity_m_per_s), the sled comes at the wall at 10 m/s
+# and the wall's push is its deceleration, the half sine of omega = sqrt(k/m) = 100 rad/s: peak
+# v0 omega = 101.97 g, 1 + v0/omega = 101 mm of crush, at rest against the wall at 0.1 + pi/2
+# / omega = 15.808 ms, leaving at 10 m/s, and the OLC of the same pulse from a fixed wall. (In
+# the ground's frame its travel was the crush, 684 mm, and the push a negative deceleration.)
+# A rigid sled with no element at all 20 mm short of a kinematic wall at 10 m/s: nothing sets a
+# step, and a thousand steps resolve the stop at 2 ms (at a tenth of the run, 8 ms steps, it
+# was 16 ms).
+cat >"$WORK/movingwall.yaml" <<'YAML'
+nodes: {1: [0, 0, 0], 2: [500, 0, 0]}
+elements:
+  - {id: 1, type: mass, node: 1, mass: 0.01 kg}
+  - {id: 2, type: spring, nodes: [1, 2], direction: [1, 0, 0], stiffness: 1 kN/mm}
+rigid_bodies: [{name: sled, nodes: [2], mass: 100 kg, inertia: [1000, 1000, 1000]}]
+fixed: [{nodes: [1], dofs: [y, z, rx, ry, rz]}]
+walls:
+  - {name: ram, point: [-1, 0, 0], normal: [1, 0, 0], velocity: [10 m/s, 0, 0], nodes: [1]}
+  - {name: floor, point: [0, 0, -10], normal: [0, 0, 1]}
+control: {end_time: 50 ms, max_dt: 0.005}
+output: {history_interval: 0.1 ms, crash_body: sled}
+YAML
+cat >"$WORK/noelement.yaml" <<'YAML'
+nodes: {1: [20, 0, 0], 2: [520, 0, 0]}
+rigid_bodies: [{name: sled, nodes: [1, 2], mass: 100 kg, inertia: [1000, 1000, 1000]}]
+initial_velocity: [{nodes: [1, 2], velocity: [-10 m/s, 0, 0]}]
+walls: [{name: wall, point: [0, 0, 0], normal: [1, 0, 0]}]
+control: {end_time: 80 ms}
+output: {crash_body: sled}
+YAML
+for case in movingwall noelement; do
+  run_in "$WORK" run "$case.yaml" -o "out-$case" --quiet
+  if [ "$rc" -ne 0 ]; then fail "run ($case)" "rc $rc: $(snippet "$err")"; continue; fi
+  relay "check ($case)" /usr/bin/env python3 - "$WORK/out-$case" "$case" <<'PY'
+import json, math, sys
+d, case = sys.argv[1], sys.argv[2]
+s = json.load(open(d + "/summary.json"))
+c = s["crash"]
+def check(name, good, why):
+    print(f"ok {case} {name}" if good else f"FAIL {case} {name}: {why}")
+def near(name, got, want, tol):
+    check(name, got is not None and abs(got - want) <= tol, f"{got} vs {want} (tolerance {tol})")
+if case == "movingwall":
+    peak = 10 * 100 / 9.80665  # v0 omega in g
+    near("frame is the wall's", c["frame_velocity_m_per_s"][0], 10.0, 1e-12)
+    near("direction towards the wall", c["direction"][0], -1.0, 1e-12)
+    near("initial velocity", c["initial_velocity_m_per_s"], 10.0, 1e-9)
+    near("dynamic crush (1 + v0 / omega)", c["dynamic_crush_mm"], 101.0, 0.005 * 101)
+    near("peak deceleration (v0 omega)", c["peak_deceleration_g"], peak, 0.005 * peak)
+    near("time to zero velocity (0.1 + pi / 2 omega)", c["time_to_zero_velocity_ms"], 0.1 + math.pi / 0.2, 0.11)
+    near("rebound velocity", c["rebound_velocity_m_per_s"], 10.0, 0.01)
+    check("OLC given", c["olc_g"] is not None and c["olc_g"] > 0, c["olc_g"])
+else:
+    dt = s["dt_ms"]
+    near("step: a thousandth of the run", dt, 0.08, 1e-12)
+    near("time to zero velocity (20 mm at 10 m/s)", c["time_to_zero_velocity_ms"], 2.0, dt + 1e-9)
+    near("dynamic crush", c["dynamic_crush_mm"], 20.0, 1e-6)
+PY
+done
 finish

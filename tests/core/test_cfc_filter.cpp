@@ -63,5 +63,26 @@ TEST(CfcFilter, IsPhaselessAndKeepsAConstant) {
   for (double v : cfc_filter(constant, interval, 60)) EXPECT_NEAR(v, 7.0, 1e-12);
 }
 
+TEST(CfcFilter, RowsTooSparseOrTooShortAreLeftOut) {
+  // The standard's rate, ten times the class (600 rows a second for CFC 60), and a record at
+  // least a quarter period of the 3 dB frequency long (2.5 ms at 100 Hz): a 0.3 ms record is the
+  // filter's held ends (its 3 g came out at 0.025 g).
+  auto rows = [](double spacing_ms, int count) {
+    std::vector<double> t(std::size_t(count) + 1);
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = spacing_ms * double(i);
+    return t;
+  };
+  const std::vector<double> ramp = [] {
+    std::vector<double> r(31);
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = double(i);
+    return r;
+  }();
+  EXPECT_TRUE(cfc_filter_rows(rows(0.01, 30), ramp, 60).empty());   // 0.3 ms
+  EXPECT_TRUE(cfc_filter_rows(rows(0.08, 30), ramp, 60).empty());   // 2.4 ms
+  EXPECT_FALSE(cfc_filter_rows(rows(0.09, 30), ramp, 60).empty());  // 2.7 ms
+  EXPECT_TRUE(cfc_filter_rows(rows(1.7, 30), ramp, 60).empty());    // 588 rows a second
+  EXPECT_FALSE(cfc_filter_rows(rows(1.6, 30), ramp, 60).empty());   // 625 rows a second
+}
+
 }  // namespace
 }  // namespace macrocrash

@@ -444,9 +444,10 @@ TEST(Issue9StartInContact, RigidPlateOnAFloorTakesTheImpactEnergy) {
   // above), moving into it at 5 m/s under gravity. All four corners stop at once: the floor
   // takes 1/2 x 10 x 5^2 = 125 J at t = 0, and the plate then rests on it. The ledger books the
   // first half step as if the plate had arrived at its initial velocity (moving v0 dt / 2
-  // before t = 0), so gravity does m g v0 dt / 4 = 10 x 9.81e-3 x 5 x 0.1 / 4 = 0.0123 J there
-  // (dt = max_dt = 0.1 ms: nothing else bounds the step), which the floor takes as well.
-  const double gravity_work = 10 * 9.81e-3 * 5 * 0.1 / 4;
+  // before t = 0), so gravity does m g v0 dt / 4 = 10 x 9.81e-3 x 5 x 0.01 / 4 = 0.00123 J
+  // there (dt = 0.01 ms, a thousandth of the end time: no element sets a step), which the floor
+  // takes as well.
+  const double gravity_work = 10 * 9.81e-3 * 5 * 0.01 / 4;
   const solver::Energies e = expect_start_in_contact(
       "nodes: {1: [-50, -50, 0], 2: [50, -50, 0], 3: [50, 50, 0], 4: [-50, 50, 0], 5: [0, 0, "
       "50]}\n"

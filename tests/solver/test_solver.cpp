@@ -349,6 +349,35 @@ TEST(Solver, ASolidWallsSidesHoldWhatRestsOnThemAndWhatCrossesInOneStep) {
   }
 }
 
+// A rigid body's nodes meet a solid block's sides too: a 2 kg body of two nodes beside the
+// 200 x 100 mm block and behind its plane, moving in at 2 m/s across (and 1 m/s along -x),
+// stops on the side y = 100 with its lower node there, keeps sliding along -x at 1 m/s without
+// turning, and gives the wall its 4 J across.
+TEST(Solver, ARigidBodysNodesMeetASolidWallsSides) {
+  const auto m = testing::model_from(
+      "nodes: {1: [-50, 130, 0], 2: [-50, 180, 0]}\n"
+      "rigid_bodies: [{name: block_body, nodes: [1, 2], mass: 2 kg, inertia: [1000, 1000, "
+      "1000]}]\n"
+      "initial_velocity: [{nodes: [1, 2], velocity: [-1 m/s, -2 m/s, 0]}]\n"
+      "walls: [{name: block, point: [0, 0, 0], normal: [1, 0, 0], size: [200 mm, 100 mm], "
+      "up: [0, 0, 1], solid: true}]\n"
+      "control: {end_time: 40, max_dt: 0.01}\n",
+      "solid_wall_rigid_body");
+  Simulation sim(m);
+  const double worst = testing::run_to(sim, 40);
+  const std::size_t centre = sim.rigid_body_node(0);
+  std::printf(
+      "measured: rigid body on the side: node 1 y = %.9f mm, v = (%.6f, %.6f) m/s, "
+      "wall %.6f J\n",
+      sim.nodes().x[0].y(), sim.velocity(centre).x(), sim.velocity(centre).y(),
+      sim.energies().wall);
+  EXPECT_NEAR(sim.nodes().x[0].y(), 100.0, 1e-6);
+  EXPECT_NEAR(sim.velocity(centre).x(), -1.0, 1e-9);
+  EXPECT_NEAR(sim.velocity(centre).y(), 0.0, 1e-9);
+  EXPECT_NEAR(sim.energies().wall, 4.0, 1e-6);
+  EXPECT_LT(worst, 1e-6);
+}
+
 TEST(Solver, AWallOfFiniteSizeNeedsKinematicContactAndAnUpAcrossIt) {
   const std::string base =
       "nodes: {1: [10, 0, 0]}\nelements: [{id: 1, type: mass, node: 1, mass: 1 kg}]\n"

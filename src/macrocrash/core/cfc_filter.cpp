@@ -6,6 +6,9 @@
 
 namespace macrocrash {
 
+// The two passes fall by 3 dB at this multiple of the class (J211/1 Appendix C).
+constexpr double kCfcThreeDecibel = 1.667;
+
 bool cfc_sampling_is_enough(double interval_s, double cfc) {
   return interval_s > 0 && 1 / interval_s >= 10 * cfc;
 }
@@ -59,6 +62,10 @@ std::vector<double> cfc_filter_rows(const std::vector<double>& time_ms,
   // mean spacing, the interval rates are each interval's own.
   const double interval_s = (time_ms.back() - time_ms.front()) / double(n - 1) * 1e-3;
   if (!cfc_sampling_is_enough(interval_s, cfc)) return {};
+  // A record shorter than a quarter period of the filter's 3 dB frequency (1.667 CFC: 2.5 ms
+  // for CFC 60) is mostly the filter's held ends: a 0.3 ms record whose raw value rose to 3 g
+  // came out at 0.025 g.
+  if ((time_ms.back() - time_ms.front()) * 1e-3 < 0.25 / (kCfcThreeDecibel * cfc)) return {};
   return cfc_filter(record, interval_s, cfc);
 }
 

@@ -597,6 +597,12 @@ class ModelReader {
       RigidBody b;
       b.name =
           r["name"] ? in_.string(r["name"], key + ".name") : "rigid_body_" + std::to_string(i + 1);
+      // output.crash_body: cg is the whole model's centre of mass; a body of that name could not
+      // be chosen.
+      if (b.name == "cg")
+        in_.fail(r["name"], key + ".name",
+                 "'cg' names the whole model's centre of mass (output.crash_body): give the body "
+                 "another name");
       b.nodes = node_ids(in_.require(r, key, "nodes"), key + ".nodes");
       for (int id : b.nodes)
         if (!used.insert(id).second)

@@ -26,6 +26,20 @@ CrashPulseRecorder::CrashPulseRecorder(const model::Model& m, const solver::Simu
     for (std::size_t k = 0; k < bodies.size(); ++k)
       if (bodies[k].name == body_) master_ = long(sim.rigid_body_node(k));
   }
+  // The frame the pulse is read in: that of what the body strikes, the moving walls', when
+  // they all move with one velocity and no barrier (standing still) is struck, else the
+  // ground. Walls that stand still beside them are supports (a floor). A wall moving into a sled
+  // at rest: the sled's crush is its approach to the wall and its pulse the wall's push (in the
+  // ground's frame its travel was the "crush" and the push a negative deceleration).
+  bool one = m.barriers.empty();
+  for (const model::Wall& w : m.walls) {
+    if (w.velocity.isZero()) continue;
+    if (frame_velocity_.isZero())
+      frame_velocity_ = w.velocity;
+    else if (w.velocity != frame_velocity_)
+      one = false;
+  }
+  if (!one) frame_velocity_ = solver::Vec3::Zero();
   const bool impact = !sim.walls().empty() || !sim.barriers().empty() || m.output.crash_body_given;
   const double mass =
       master_ >= 0 ? sim.nodes().mass[std::size_t(master_)] : sim.mass_centre().mass;
@@ -38,12 +52,15 @@ CrashPulseRecorder::Motion CrashPulseRecorder::motion(const solver::Simulation& 
   // wall) is then all in the first interval's deceleration, and the pulse starts from the
   // model's initial velocity, not from halfway through that impulse (docs/derivations.md §17).
   const bool start = sim.steps() == 0;
+  // Relative to the frame (m/s and mm/ms agree).
+  const solver::Vec3 frame_travel = sim.time() * frame_velocity_;
   if (master_ >= 0) {
     const auto n = std::size_t(master_);
-    return {sim.displacement(n), start ? sim.velocity_before_kick(n) : sim.velocity(n)};
+    return {sim.displacement(n) - frame_travel,
+            (start ? sim.velocity_before_kick(n) : sim.velocity(n)) - frame_velocity_};
   }
   const solver::Simulation::MassCentre c = sim.mass_centre(start);
-  return {c.displacement, c.velocity};
+  return {c.displacement - frame_travel, c.velocity - frame_velocity_};
 }
 
 void CrashPulseRecorder::observe(const solver::Simulation& sim) {
@@ -82,6 +99,7 @@ CrashPulse CrashPulseRecorder::result() const {
   CrashPulse p;
   p.body = body_;
   p.direction = direction_;
+  p.frame_velocity = frame_velocity_;
   p.initial_velocity = initial_velocity_;
   p.dynamic_crush = crush_;
   p.time_of_dynamic_crush = crush_time_;
@@ -112,7 +130,9 @@ CrashPulse CrashPulseRecorder::result() const {
     p.peak_deceleration_cfc60 = filtered->first;
     p.time_of_peak_deceleration_cfc60 = filtered->second;
   }
-  p.olc = occupant_load_criterion(times_, p.velocity);
+  // The occupant's lead and the meeting are read between the rows: rows too sparse for the CFC
+  // 60 filter move it (4.7 % at 10 ms rows), and it is left out with the filter.
+  if (!p.deceleration_cfc60.empty()) p.olc = occupant_load_criterion(times_, p.velocity);
   return p;
 }
 

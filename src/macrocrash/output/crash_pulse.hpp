@@ -18,6 +18,9 @@ namespace macrocrash::output {
 struct CrashPulse {
   std::string body;                               // "cg" or the rigid body's name
   solver::Vec3 direction = solver::Vec3::Zero();  // unit; zero when the body never moves
+  // The frame every velocity and displacement here is relative to (m/s): what the body strikes,
+  // when all the walls move with one velocity, else the ground (zero).
+  solver::Vec3 frame_velocity = solver::Vec3::Zero();
   double initial_velocity = 0;
   double dynamic_crush = 0, time_of_dynamic_crush = 0;
   std::optional<double> time_to_zero_velocity;
@@ -55,6 +58,7 @@ class CrashPulseRecorder {
   // The direction of travel: the initial velocity's, or for a body that starts at rest its
   // velocity's at the first step it moves.
   solver::Vec3 direction_ = solver::Vec3::Zero();
+  solver::Vec3 frame_velocity_ = solver::Vec3::Zero();  // CrashPulse::frame_velocity
   double initial_velocity_ = 0;
   double crush_ = 0, crush_time_ = 0;
   bool forward_seen_ = false;

@@ -442,6 +442,7 @@ nlohmann::json crash_summary(const CrashPulse& p) {
   auto maybe = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
   return {{"body", p.body},
           {"direction", vec_json(p.direction)},
+          {"frame_velocity_m_per_s", vec_json(p.frame_velocity)},
           {"initial_velocity_m_per_s", p.initial_velocity},
           {"dynamic_crush_mm", p.dynamic_crush},
           {"time_of_dynamic_crush_ms", p.time_of_dynamic_crush},

@@ -973,9 +973,16 @@ double Simulation::choose_step(double margin, std::vector<ElementStep>* per_elem
   }
   // At least ten steps to the end time: a step longer than twice it took none (a soft spring
   // stepping 57 ms in a 5 ms run reported completed at 0 ms), and one near it stopped short.
-  if (const double cap = control_.end_time / 10; dt > cap) {
+  // A model with no element at all (masses and rigid bodies on kinematic walls) has nothing to
+  // set a step: a thousand, as many as the history's default rows (a rigid sled stepped at a
+  // tenth of the run stopped on its wall within one step of 8 ms: 16 ms to zero velocity for
+  // 2 ms, the history's rows repeating that one state).
+  bool any_element = false;
+  for (const auto& g : groups_) any_element = any_element || g->size() > 0;
+  if (const double cap = control_.end_time / (any_element ? 10 : 1000); dt > cap) {
     dt = cap;
-    step_limited_by_ = "a tenth of control.end_time";
+    step_limited_by_ = any_element ? "a tenth of control.end_time"
+                                   : "a thousandth of control.end_time (no element sets a step)";
   }
   // Without control.min_dt a step below a tenth of a nanosecond (1e10 steps a second) stops
   // the run too: nothing physical in a crash model steps that finely, and such a run never

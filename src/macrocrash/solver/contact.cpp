@@ -70,6 +70,38 @@ void Simulation::rigid_wall_contact() {
     std::vector<double>& normal_step = contact_normal_step_;
     std::vector<Vec3>& friction_step = contact_friction_step_;
     auto point_velocity = [&](const Vec3& r) { return Vec3(vp + wg.cross(r)); };
+    // Each point's face of each wall, fixed for the step from the body's motion before the
+    // impulses: a wall's plane (the point's gap from it less its section reach), or for a solid
+    // block the face it is held on (Wall::solid_face), none where it does not touch.
+    std::vector<Vec3>& face_normal = contact_face_normal_;
+    std::vector<double>& face_offset = contact_face_offset_;
+    std::vector<signed char>& face_kind = contact_face_kind_;  // -1 none, 0 front, 1 side
+    face_normal.assign(b.slaves.size() * nw, Vec3::Zero());
+    face_offset.assign(b.slaves.size() * nw, 0.0);
+    face_kind.assign(b.slaves.size() * nw, -1);
+    for (std::size_t j = 0; j < b.slaves.size(); ++j) {
+      const std::size_t s = b.slaves[j];
+      const Vec3 r = R * b.offsets[j];
+      for (std::size_t w = 0; w < nw; ++w) {
+        const model::Wall& wall = walls_[w].spec;
+        if (!walls_[w].applies[s] || wall.contact != model::ContactKind::kinematic) continue;
+        const std::size_t c = j * nw + w;
+        const Vec3 x1 = nodes_.x[s] + dt * point_velocity(r);
+        if (wall.solid) {
+          const auto face = walls_[w].solid_face(nodes_.x[s], x1, walls_[w].reach[s], time_, dt);
+          if (!face) continue;
+          face_normal[c] = face->normal;
+          // gap = (x + dt u - p(t + dt)) . n - offset, as for the plane.
+          face_offset[c] =
+              (x1 - wall.point - (time_ + dt) * wall.velocity).dot(face->normal) - face->gap;
+          face_kind[c] = face->side ? 1 : 0;
+        } else {  // whether it meets the plane is asked at every pass below
+          face_normal[c] = wall.normal;
+          face_offset[c] = walls_[w].reach[s];
+          face_kind[c] = 0;
+        }
+      }
+    }
     for (int pass = 0; pass < 400; ++pass) {
       normal_step.assign(b.slaves.size() * nw, 0.0);
       friction_step.assign(b.slaves.size() * nw, Vec3::Zero());
@@ -79,15 +111,16 @@ void Simulation::rigid_wall_contact() {
         const Vec3 r = R * b.offsets[j];
         for (std::size_t w = 0; w < nw; ++w) {
           const model::Wall& wall = walls_[w].spec;
-          if (!walls_[w].applies[s] || wall.contact != model::ContactKind::kinematic) continue;
-          if (!walls_[w].meets(nodes_.x[s], walls_[w].reach[s], time_, dt * vp.norm() + 1))
-            continue;
           const std::size_t c = j * nw + w;
-          const Vec3& n = wall.normal;
+          if (face_kind[c] < 0) continue;
+          if (!wall.solid &&
+              !walls_[w].meets(nodes_.x[s], walls_[w].reach[s], time_, dt * vp.norm() + 1))
+            continue;
+          const Vec3& n = face_normal[c];
           const Vec3 u = point_velocity(r);
           const double gap =
               (nodes_.x[s] + dt * u - wall.point - (time_ + dt) * wall.velocity).dot(n) -
-              walls_[w].reach[s];
+              face_offset[c];
           if (gap >= 0 && accumulated[c] == 0) continue;
           ++pressing;
           const Vec3 rn = r.cross(n);
@@ -121,7 +154,7 @@ void Simulation::rigid_wall_contact() {
           const double P = relax * normal_step[c];
           const Vec3 Pt = relax * friction_step[c];
           if (P == 0 && Pt.isZero()) continue;
-          const Vec3& n = walls_[w].spec.normal;
+          const Vec3& n = face_normal[c];
           accumulated[c] += P;
           tangential[c] += Pt;
           vp += inverse_mass.cwiseProduct(P * n + Pt);
@@ -130,7 +163,8 @@ void Simulation::rigid_wall_contact() {
           normal_ang += P * r.cross(n);
           friction_lin += Pt;
           friction_ang += r.cross(Pt);
-          rigid_wall_force_[w] += P / dta;
+          // A solid block's side pushes across the wall's normal: along it only its friction.
+          rigid_wall_force_[w] += (face_kind[c] == 0 ? P : Pt.dot(walls_[w].spec.normal)) / dta;
           largest = std::max({largest, std::abs(P), Pt.norm()});
         }
       }

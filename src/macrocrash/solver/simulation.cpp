@@ -467,7 +467,9 @@ Simulation::MassCentre Simulation::mass_centre(bool before_kick) const {
   Vec3 moment = Vec3::Zero(), momentum = Vec3::Zero();
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     // A rigid body's slaves are in its centre's mass.
-    if (!active_[i] || rigid_of_[i] >= 0 || (fixed_[i] & 7) == 7) continue;
+    // A node held or driven in all three translations is ground, or a machine's ram: its
+    // motion is given, and its mass would make the model's centre move with it.
+    if (!active_[i] || rigid_of_[i] >= 0 || (constrained_dofs(i) & 7) == 7) continue;
     const double m = nodes_.mass[i];
     c.mass += m;
     moment += m * displacement(i);

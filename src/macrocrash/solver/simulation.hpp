@@ -313,6 +313,9 @@ class Simulation {
   std::vector<Vec3> f_ext_, m_ext_, f_wall_, f_friction_, m_wall_, m_friction_;
   std::vector<double> rigid_wall_force_;  // per wall, this step: kinematic contact of bodies
   std::vector<double> contact_impulses_;  // scratch of rigid_wall_contact()
+  std::vector<Vec3> contact_face_normal_;
+  std::vector<double> contact_face_offset_;
+  std::vector<signed char> contact_face_kind_;
   std::vector<double> contact_normal_step_;
   std::vector<Vec3> contact_friction_, contact_friction_step_;
   std::vector<double> kinetic_, kinetic_shadow_;
