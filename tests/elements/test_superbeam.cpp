@@ -133,6 +133,50 @@ TEST(SuperBeam, SplittingAMemberDoesNotChangeItsCrushingForce) {
   EXPECT_LT(three.worst_balance, 0.005);
 }
 
+TEST(SuperBeam, AMemberOfManyElementsCrushesAtItsWholeSpeedUnderStrainRate) {
+  // The drop-tower tube with Cowper-Symonds rate effects (D = 40.4 /s, q = 5): 100 kg at 10 m/s
+  // onto 300 mm of 54 x 54 x 1.4 mm steel, one member of 1 and of 5 SuperBeams. Its elements
+  // share one fold, which closes at the member's speed; each element's own share, v/5, gave a
+  // rate factor of 1.79 instead of 2.09 and 152.8 mm of crush instead of 134.5 (a review). Within
+  // 1 %, and every element reports the member's lobes.
+  auto crush_of = [](int n) {
+    const auto m = testing::model_from(
+        "materials: {mild: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa, "
+        "strain_rate: {D: 40.4 /s, q: 5}}}\n"
+        "sections: {tube: {shape: rectangle, width: 54 mm, height: 54 mm, thickness: 1.4 mm, "
+        "material: mild}}\n"
+        "nodes: {1: [0, 0, 0], 2: [0, 0, 300]}\n"
+        "members: [{id: 1, nodes: [1, 2], type: superbeam, section: tube, orientation: [1, 0, "
+        "0], elements: " +
+            std::to_string(n) +
+            ", trigger: end}]\n"
+            "elements: [{id: 100, type: mass, node: 2, mass: 100 kg}]\n"
+            "fixed: [{nodes: [1], dofs: all}]\n"
+            "initial_velocity: [{nodes: [2], velocity: [0, 0, -10 m/s]}]\n"
+            "control: {end_time: 40 ms}\n",
+        "sb_member_rate");
+    Simulation sim(m);
+    for_each_step(sim, 40, [] {});
+    sim.compute();
+    const auto& g = superbeams(sim);
+    double crush = 0;
+    std::vector<double> lobes;
+    for (std::size_t e = 0; e < g.size(); ++e) {
+      solver::ElementSummary sum;
+      g.summary(e, sum);
+      crush += sum.crush_mm;
+      lobes.push_back(sum.lobes);
+    }
+    return std::pair{crush, lobes};
+  };
+  const auto [one, one_lobes] = crush_of(1);
+  const auto [five, five_lobes] = crush_of(5);
+  std::printf("measured: crush one element %.2f mm (%g lobes), five %.2f mm (lobes %g ... %g)\n",
+              one, one_lobes[0], five, five_lobes.front(), five_lobes.back());
+  EXPECT_NEAR(five / one, 1.0, 0.01);
+  for (const double l : five_lobes) EXPECT_EQ(l, one_lobes[0]);
+}
+
 TEST(SuperBeam, SquashingCircleAbsorbsTheSectionModulesEnergy) {
   // scc of issue 9: the 20 x 2 mm circle (D/t = 10, squash load 2 pi 10 x 2 x 0.25 = 31.42 kN,
   // below its folding mechanism's 34.86 kN) crushed at 1 m/s for 100 ms as one 300 mm SuperBeam.

@@ -211,7 +211,11 @@ double SuperBeamGroup::crush_capacity(const SuperBeamProperties& p, double own_c
 void SuperBeamGroup::prepare() {
   for (Member& m : members) {
     m.crush_mid = 0;
-    for (std::size_t e : m.elements) m.crush_mid += state[e].crush + 0.5 * state[e].last_crush;
+    m.axial_rate = 0;
+    for (std::size_t e : m.elements) {
+      m.crush_mid += state[e].crush + 0.5 * state[e].last_crush;
+      m.axial_rate += state[e].axial_rate;
+    }
   }
 }
 
@@ -464,7 +468,14 @@ const std::vector<std::string>& SuperBeamGroup::output_names() const {
 }
 
 double SuperBeamGroup::lobes(std::size_t i) const {
-  const double crush = state[i].crush;
+  // An element of a member: the member's lobes (its elements share one fold sequence, and each
+  // holds only its share of the crush: five elements of a member that had folded nine lobes
+  // each showed one).
+  double crush = state[i].crush;
+  if (props[i].member >= 0) {
+    crush = 0;
+    for (std::size_t e : members[std::size_t(props[i].member)].elements) crush += state[e].crush;
+  }
   if (props[i].folds >= 0) return fold_sequences[std::size_t(props[i].folds)].completed(crush);
   return std::floor(crush / analyses[std::size_t(props[i].analysis)].effective_crush_per_lobe);
 }
@@ -495,7 +506,9 @@ bool SuperBeamGroup::summary(std::size_t i, solver::ElementSummary& out) const {
   const SuperBeamState& s = state[i];
   out.crush_mm = s.crush;
   out.lobes = lobes(i);
-  out.energy_J = s.energy_axial + s.energy_bending + s.energy_torsion;
+  // Its internal energy, as the history's column and the parts have it (elastic and
+  // dissipated); energy_axial_J, energy_bending_J and energy_torsion_J are the dissipation.
+  out.energy_J = s.work.work;
   out.max_bending_rotation_deg = s.max_rotation * 180 / std::numbers::pi;
   out.mode = mode_name(s.mode);
   out.mode_code = int(s.mode);
@@ -530,7 +543,15 @@ void SuperBeamGroup::update(const solver::NodeStore& nodes, double dt, std::size
     double axial_factor = 1, bending_factor = 1;
     if (p.rate && rate_dt > 0) {
       const Vec6 rate = (e - st.work.deformation).cwiseAbs() / rate_dt;
-      axial_factor = material::cowper_symonds_factor(*p.rate, r.strain_rate_per_velocity * rate(0));
+      // A member's elements share one fold, which closes at the member's whole speed: its own
+      // rate now with the others' from their last updates.
+      const double axial_speed = p.member >= 0
+                                     ? std::max(rate(0), members[std::size_t(p.member)].axial_rate -
+                                                             st.axial_rate + rate(0))
+                                     : rate(0);
+      st.axial_rate = rate(0);
+      axial_factor =
+          material::cowper_symonds_factor(*p.rate, r.strain_rate_per_velocity * axial_speed);
       double hinge_speed = 0;
       for (int k = 2; k < 6; ++k)
         hinge_speed = std::max(hinge_speed, rate(k) * p.depth[std::size_t(k >= 4)]);

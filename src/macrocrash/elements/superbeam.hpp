@@ -134,6 +134,7 @@ struct SuperBeamState {
   std::array<double, 2> fold_rotation{};
   double twist = 0;
   double last_crush = 0, last_twist = 0;  // increments of the last step (mid-step sizes)
+  double axial_rate = 0;                  // mm/ms: its axial deformation rate at its last update
   std::array<double, 2> last_fold{};
   double energy_axial = 0, energy_bending = 0, energy_torsion = 0;
   WorkIntegral work;
@@ -182,6 +183,10 @@ class SuperBeamGroup final : public CorotationalGroup<SuperBeamProperties, Super
     // mm: where its lobe sequence is read this step, the sum of its elements' crush at
     // mid-step (each element's crush plus half its last increment)
     double crush_mid = 0;
+    // mm/ms: how fast it shortens, the sum of its elements' axial deformation rates at their
+    // last updates: the speed of its one fold, which sets the strain rate (each element's own
+    // share, v/n in a member of n, made a finer member softer: -14 % at n = 5).
+    double axial_rate = 0;
   };
   std::vector<Member> members;
   // Bending capacity (kN*mm, static) about axis k after a fold rotation psi, the moment
