@@ -250,6 +250,80 @@ TEST(Barrier, ANodeStartingBesideItWithItsFootprintOverTheFaceIsRefused) {
   }
 }
 
+TEST(Barrier, FootprintsBehindOneAnotherPressTheHoneycombOnce) {
+  // A 40 x 30 x 1.5 mm tube of four beams end on into a 0.5 MPa block: its nodes behind the
+  // first are in the hole the first made, so the force stays at the outline's, 41.5 x 31.5 x
+  // 0.5 = 0.6536 kN, through 103 mm of crush, whatever the cells (a review: counted as disjoint
+  // in the partly covered cells, the second node took their uncovered rest, up to 1.96 kN with
+  // 50 mm cells). Two 10 kg masses at one point with one 100 x 100 mm footprint at 10 m/s press
+  // as one 20 kg mass: 10 kN, stopped 102.5 mm in, both leaving at sqrt(2 x 25 / 20) = 1.5811
+  // m/s, with nothing charged to ploughing (the cells passed between them step by step had
+  // charged 879 J of the 1000 J).
+  for (const char* cells : {"10", "50"}) {
+    const auto m = testing::model_from(
+        kTubeAlongX +
+            "initial_velocity: [{nodes: all, velocity: [-5 m/s, 0, 0]}]\n"
+            "barriers:\n"
+            "  - {name: block, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 100,\n"
+            "     height: 100, depth: 500, plateau_stress: 0.5 MPa, modulus: 100 MPa,\n"
+            "     densification_strain: 0.8, cell_size: " +
+            std::string(cells) +
+            "}\n"
+            "control: {end_time: 45}\n",
+        "barrier_stacked");
+    const Impact r = run(m, 45);
+    std::printf("measured: tube end on, %s mm cells: peak %.4f kN, crush %.3f mm\n", cells, r.peak,
+                r.max_crush);
+    EXPECT_NEAR(r.peak, 41.5 * 31.5 * 0.5e-3, 1e-6) << cells;
+    EXPECT_GT(r.max_crush, 100) << cells;
+  }
+  const auto m = testing::model_from(
+      "nodes: {1: [0, 0, 0], 2: [0, 0, 0]}\n"
+      "elements: [{type: mass, node: 1, mass: 10 kg}, {type: mass, node: 2, mass: 10 kg}]\n"
+      "initial_velocity: [{nodes: [1, 2], velocity: [-10 m/s, 0, 0]}]\n"
+      "barriers:\n"
+      "  - {name: odb, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 1000 mm,\n"
+      "     height: 600 mm, depth: 500 mm, plateau_stress: 1 MPa, modulus: 100 MPa,\n"
+      "     densification_strain: 0.8, footprints: [{nodes: [1, 2], width: 100, height: 100}]}\n"
+      "control: {end_time: 40, max_dt: 0.002}\n",
+      "barrier_coincident");
+  Simulation sim(m);
+  testing::run_to(sim, 40);
+  const auto& rec = sim.barriers()[0].record();
+  std::printf(
+      "measured: coincident masses: peak %.4f kN, crush %.4f mm, leaving at %.5f and "
+      "%.5f m/s, unbooked %.3f J\n",
+      rec.peak, rec.max_crush, sim.velocity(0).x(), sim.velocity(1).x(), rec.unpaid);
+  EXPECT_NEAR(rec.peak, 10.0, 1e-9);
+  EXPECT_NEAR(rec.max_crush, 102.5, 0.01 * 102.5);
+  EXPECT_NEAR(sim.velocity(0).x(), std::sqrt(2 * 25.0 / 20), 1e-3);
+  EXPECT_NEAR(sim.velocity(1).x(), sim.velocity(0).x(), 1e-9);
+  EXPECT_LT(rec.unpaid, 1e-4);  // J, of 1000
+}
+
+TEST(Barrier, ANodeBesideItsBumperMeetsTheFaceAndIsNotTakenForInsideTheBumper) {
+  // A 50 mm bumper over the lower part of the face (top edge z = 50); a 10 kg mass 10 mm in
+  // front of the main face at z = 150, its 100 x 100 footprint all above the bumper, was refused
+  // as "40 mm inside (its bumper's face)". It meets the main face as the base case does: 10 kN,
+  // 52.5 mm into the block.
+  const auto m = testing::model_from(
+      "nodes: {1: [10, 0, 150]}\n"
+      "elements: [{type: mass, node: 1, mass: 10 kg}]\n"
+      "initial_velocity: [{nodes: [1], velocity: [-10 m/s, 0, 0]}]\n"
+      "barriers:\n"
+      "  - {name: odb, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 1000 mm,\n"
+      "     height: 600 mm, depth: 500 mm, plateau_stress: 1 MPa, modulus: 100 MPa,\n"
+      "     densification_strain: 0.8, footprints: [{nodes: [1], width: 100, height: 100}],\n"
+      "     bumper: {height: 300, offset: [0, -100], depth: 50, plateau_stress: 2 MPa,\n"
+      "              modulus: 100 MPa, densification_strain: 0.8}}\n"
+      "control: {end_time: 30, max_dt: 0.002}\n",
+      "barrier_beside_bumper");
+  const Impact r = run(m, 30);
+  std::printf("measured: beside the bumper: peak %.4f kN, crush %.4f mm\n", r.peak, r.max_crush);
+  EXPECT_NEAR(r.peak, 10.0, 1e-9);
+  EXPECT_NEAR(r.max_crush, 52.5, 0.01 * 52.5);
+}
+
 TEST(Barrier, ItsBackingLeavesAPrescribedNodeToItsMotionAndStopsBodiesItMeets) {
   // The tube driven into the 60 mm block at a prescribed 5 m/s on its back node, for 30 ms
   // (150 mm): the backing cannot hold a node whose motion is prescribed, so it leaves it out

@@ -236,6 +236,101 @@ double CrushableBarrier::covered_fraction(const FacePolygon& p, int i, int j) co
   return poly.size() < 3 ? 0.0 : std::clamp(polygon_area(poly) / cell_area_, 0.0, 1.0);
 }
 
+double CrushableBarrier::overlap_fraction(const FacePolygon& a, const FacePolygon& b, int i,
+                                          int j) const {
+  // a within the cell (Sutherland-Hodgman against its sides), then within b, a convex
+  // counter-clockwise polygon, edge by edge; i < 0: a within b alone, as an area (mm^2).
+  const double a0 = -0.5 * spec_.block.width + i * du_, b0 = -0.5 * spec_.block.height + j * dv_;
+  FacePolygon& poly = clip_poly_;
+  FacePolygon& next = clip_next_;
+  poly = a;
+  auto clip = [&](auto&& in, auto&& cut) {
+    next.clear();
+    for (std::size_t k = 0; k < poly.size() && !poly.empty(); ++k) {
+      const Point2& s0 = poly[k];
+      const Point2& s1 = poly[(k + 1) % poly.size()];
+      if (in(s0)) next.push_back(s0);
+      if (in(s0) != in(s1)) next.push_back(cut(s0, s1));
+    }
+    poly.swap(next);
+  };
+  auto clip_axis = [&](int axis, double bound, bool keep_below) {
+    clip([&](const Point2& q) { return keep_below ? q[axis] <= bound : q[axis] >= bound; },
+         [&](const Point2& s0, const Point2& s1) {
+           const double t = (bound - s0[axis]) / (s1[axis] - s0[axis]);
+           return Point2{s0[0] + t * (s1[0] - s0[0]), s0[1] + t * (s1[1] - s0[1])};
+         });
+  };
+  if (i >= 0) {
+    clip_axis(0, a0, false);
+    clip_axis(0, a0 + du_, true);
+    clip_axis(1, b0, false);
+    clip_axis(1, b0 + dv_, true);
+  }
+  for (std::size_t k = 0; k < b.size() && poly.size() >= 3; ++k) {
+    const Point2& e0 = b[k];
+    const Point2& e1 = b[(k + 1) % b.size()];
+    clip([&](const Point2& q) { return cross(e0, e1, q) >= 0; },
+         [&](const Point2& s0, const Point2& s1) {
+           const double d0 = cross(e0, e1, s0), d1 = cross(e0, e1, s1);
+           const double t = d0 / (d0 - d1);
+           return Point2{s0[0] + t * (s1[0] - s0[0]), s0[1] + t * (s1[1] - s0[1])};
+         });
+  }
+  if (poly.size() < 3) return 0.0;
+  return i >= 0 ? std::clamp(polygon_area(poly) / cell_area_, 0.0, 1.0)
+                : std::max(0.0, polygon_area(poly));
+}
+
+double CrushableBarrier::Overlap::in_cell(int i, int j, const CrushableBarrier& b) const {
+  // The overlap's area spread evenly over its bounding box: exact for two rectangles along the
+  // face's axes (most footprints), within the box's share otherwise (turned footprints, whose
+  // exact clipping cell by cell cost more than the rest of the barrier).
+  const double a0 = -0.5 * b.spec_.block.width + i * b.du_,
+               b0 = -0.5 * b.spec_.block.height + j * b.dv_;
+  const double wa = std::min(a0 + b.du_, hi[0]) - std::max(a0, lo[0]);
+  const double wb = std::min(b0 + b.dv_, hi[1]) - std::max(b0, lo[1]);
+  if (!(wa > 0 && wb > 0)) return 0.0;
+  const double box = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+  return std::min(1.0, area * (wa * wb) / (box * b.cell_area_));
+}
+
+const std::vector<CrushableBarrier::Overlap>& CrushableBarrier::footprints_overlap(std::size_t r,
+                                                                                   std::size_t o) {
+  // Once a step per pair, as polygons (each two convex polygons' intersection): most footprints
+  // sharing a cell are neighbours along a member, which meet at an edge and overlap nowhere.
+  const std::uint64_t key = std::uint64_t(std::min(r, o)) << 32 | std::uint64_t(std::max(r, o));
+  if (const auto at = pair_overlap_.find(key); at != pair_overlap_.end()) return at->second;
+  std::vector<Overlap> both;
+  for (const FacePolygon& pa : step_polygons_[r])
+    for (const FacePolygon& pb : step_polygons_[o]) {
+      std::array<double, 2> lo{1e300, 1e300}, hi{-1e300, -1e300}, lo2 = lo, hi2 = hi;
+      for (const Point2& q : pa)
+        for (std::size_t d = 0; d < 2; ++d) {
+          lo[d] = std::min(lo[d], q[d]);
+          hi[d] = std::max(hi[d], q[d]);
+        }
+      for (const Point2& q : pb)
+        for (std::size_t d = 0; d < 2; ++d) {
+          lo2[d] = std::min(lo2[d], q[d]);
+          hi2[d] = std::max(hi2[d], q[d]);
+        }
+      if (std::min(hi[0], hi2[0]) - std::max(lo[0], lo2[0]) <= 1e-9 ||
+          std::min(hi[1], hi2[1]) - std::max(lo[1], lo2[1]) <= 1e-9)
+        continue;
+      if (const double area = overlap_fraction(pa, pb, -1, -1); area > 1e-9) {
+        Overlap v{area, {1e300, 1e300}, {-1e300, -1e300}};
+        for (const Point2& q : clip_poly_)
+          for (std::size_t d = 0; d < 2; ++d) {
+            v.lo[d] = std::min(v.lo[d], q[d]);
+            v.hi[d] = std::max(v.hi[d], q[d]);
+          }
+        both.push_back(v);
+      }
+    }
+  return pair_overlap_.emplace(key, std::move(both)).first->second;
+}
+
 void CrushableBarrier::add_node(std::size_t node, const FootprintSource& source,
                                 const NodeStore& nodes) {
   Candidate c;
@@ -290,16 +385,26 @@ std::tuple<bool, double, double> CrushableBarrier::footprint_on_face(std::size_t
   for (const Candidate& c : nodes_) {
     if (c.node != node) continue;
     const auto [a, b, behind] = face_coordinates(x);
-    double area = 0;
-    FacePolygon shifted;
-    for (const FacePolygon& poly : c.footprint) {
-      const auto [i0, i1, j0, j1] = shift_footprint(poly, a, b, shifted);
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) area += covered_fraction(shifted, i, j) * cell_area_;
-    }
     const double front = spec_.bumper ? spec_.bumper->depth : 0.0, depth = behind + c.reach;
-    const bool presses = depth + front > 1e-6 && std::min(behind, depth) <= spec_.block.depth + 1.0;
-    return {presses && area > 1e-6, area, depth + front};
+    // Over the cells it would compress, the bumper's in front of the face where it stands, as
+    // apply() has them.
+    double area = 0, deepest = 0;
+    FacePolygon shifted;
+    if (std::min(behind, depth) <= spec_.block.depth + 1.0)
+      for (const FacePolygon& poly : c.footprint) {
+        const auto [i0, i1, j0, j1] = shift_footprint(poly, a, b, shifted);
+        for (int j = j0; j <= j1; ++j)
+          for (int i = i0; i <= i1; ++i) {
+            const std::size_t cell = std::size_t(j) * std::size_t(nu_) + std::size_t(i);
+            const double compression = depth + (bumpered_[cell] ? front : 0.0);
+            if (compression <= 1e-6) continue;
+            const double f = covered_fraction(shifted, i, j);
+            if (f <= 0) continue;
+            area += f * cell_area_;
+            deepest = std::max(deepest, compression);
+          }
+      }
+    return {area > 1e-6, area, deepest};
   }
   return {false, 0.0, 0.0};
 }
@@ -427,6 +532,8 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
   // first and the others what is left of the cell.
   std::vector<double>& depth = depth_;
   depth.resize(nodes_.size());
+  step_polygons_.resize(nodes_.size());
+  pair_overlap_.clear();
   FacePolygon& shifted = shifted_;
   contributions_.clear();
   for (std::size_t k = 0; k < nodes_.size(); ++k) {
@@ -442,8 +549,10 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
     // gone by beside the block (the backing stops what comes through it): its shadow over the
     // face's edge cells is not over honeycomb any more.
     if (std::min(behind, depth[k]) > spec_.block.depth + 1.0) continue;
+    step_polygons_[k].clear();
     for (const FacePolygon& poly : c.footprint) {
       const auto [i0, i1, j0, j1] = shift_footprint(poly, a, b, shifted);
+      step_polygons_[k].push_back(shifted);
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
           const std::size_t cell = std::size_t(j) * std::size_t(nu_) + std::size_t(i);
@@ -492,9 +601,31 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
           best = e;
       std::swap(by_cell_[r], by_cell_[best]);
     }
+    // What two footprints both cover of the cell (their polygons' intersection in it) is pressed
+    // once: by the deeper, shared evenly by two within kSameDepth of each other and blending
+    // between the two over it. Counted as disjoint, a tube's second node end on behind its
+    // first took the partly covered cells' uncovered rest, fresh honeycomb outside both
+    // footprints (three times the outline's force with 50 mm cells), and two coincident masses
+    // passed the cell between them step by step.
+    const std::size_t cell = by_cell_[begin].cell;
+    const int ci = int(cell % std::size_t(nu_)), cj = int(cell / std::size_t(nu_));
     double used = 0;
     for (std::size_t r = begin; r < end; ++r) {
-      const double f = std::min(by_cell_[r].fraction, 1 - used);
+      double f = by_cell_[r].fraction;
+      if (end - begin > 1)
+        for (std::size_t o = begin; o < end && f > 0; ++o) {
+          if (o == r) continue;
+          double overlap = 0;
+          for (const Overlap& both :
+               footprints_overlap(by_cell_[r].candidate, by_cell_[o].candidate))
+            overlap += both.in_cell(ci, cj, *this);
+          if (overlap <= 0) continue;
+          // This footprint's part of the overlap: all of it when it is deeper by kSameDepth.
+          const double lead = std::clamp(
+              (by_cell_[r].compression - by_cell_[o].compression) / kSameDepth, -1.0, 1.0);
+          f -= std::min(overlap, 1.0) * (0.5 - 0.5 * lead);
+        }
+      f = std::min(f, 1 - used);
       by_cell_[r].share = f > 1e-12 ? f : 0.0;
       used += by_cell_[r].share;
     }
@@ -711,9 +842,14 @@ void Simulation::assemble_barriers(const model::Model& m, std::size_t n_user) {
     const double front = spec.bumper ? spec.bumper->depth : 0.0;
     // Whether a point reaching `reach` beyond it along -normal is already inside the block's
     // volume, and how deep: what is would be thrown out with energy nothing gave.
+    // The bumper stands in front of the face only over its own rectangle (a node beside it, in
+    // front of the face but closer to it than the bumper is deep, was refused as inside it).
     auto inside = [&](const Vec3& x, double reach) {
       const auto [a, b, behind] = barrier.face_coordinates(x);
-      const double depth = behind + reach + front;
+      const bool under_bumper = spec.bumper &&
+                                std::abs(a - spec.bumper->offset[0]) < 0.5 * spec.bumper->width &&
+                                std::abs(b - spec.bumper->offset[1]) < 0.5 * spec.bumper->height;
+      const double depth = behind + reach + (under_bumper ? front : 0.0);
       return std::pair{depth > 1e-6 && std::abs(a) < 0.5 * spec.block.width &&
                            std::abs(b) < 0.5 * spec.block.height && behind < spec.block.depth,
                        depth};

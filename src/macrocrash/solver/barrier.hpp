@@ -10,9 +10,11 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -147,6 +149,8 @@ class CrushableBarrier {
   std::array<int, 2> cell_range(double a, double b, int axis) const;
   // The fraction of cell (i, j) that a polygon (face coordinates) covers.
   double covered_fraction(const FacePolygon& p, int i, int j) const;
+  // The fraction of cell (i, j) that polygon a and the convex polygon b both cover.
+  double overlap_fraction(const FacePolygon& a, const FacePolygon& b, int i, int j) const;
 
   model::Barrier spec_;
   Vec3 across_;
@@ -178,6 +182,16 @@ class CrushableBarrier {
   std::vector<int> covered_, covering_;
   std::vector<double> node_force_, swept_, depth_;  // per candidate
   FacePolygon shifted_;
+  std::vector<std::vector<FacePolygon>> step_polygons_;  // per candidate, on the face this step
+  // What two candidates both cover on the face this step, by the pair: each polygon pair's
+  // intersection, its area (mm^2) and bounding box, and its fraction of cell (i, j).
+  struct Overlap {
+    double area;
+    std::array<double, 2> lo, hi;
+    double in_cell(int i, int j, const CrushableBarrier& b) const;
+  };
+  const std::vector<Overlap>& footprints_overlap(std::size_t r, std::size_t o);
+  std::unordered_map<std::uint64_t, std::vector<Overlap>> pair_overlap_;
   mutable FacePolygon clip_poly_, clip_next_;  // covered_fraction's scratch
   std::vector<std::array<double, 2>> hull_points_;
   long step_ = 0;
