@@ -302,22 +302,16 @@ const std::vector<CrushableBarrier::Overlap>& CrushableBarrier::footprints_overl
   const std::uint64_t key = std::uint64_t(std::min(r, o)) << 32 | std::uint64_t(std::max(r, o));
   if (const auto at = pair_overlap_.find(key); at != pair_overlap_.end()) return at->second;
   std::vector<Overlap> both;
-  for (const FacePolygon& pa : step_polygons_[r])
-    for (const FacePolygon& pb : step_polygons_[o]) {
-      std::array<double, 2> lo{1e300, 1e300}, hi{-1e300, -1e300}, lo2 = lo, hi2 = hi;
-      for (const Point2& q : pa)
-        for (std::size_t d = 0; d < 2; ++d) {
-          lo[d] = std::min(lo[d], q[d]);
-          hi[d] = std::max(hi[d], q[d]);
-        }
-      for (const Point2& q : pb)
-        for (std::size_t d = 0; d < 2; ++d) {
-          lo2[d] = std::min(lo2[d], q[d]);
-          hi2[d] = std::max(hi2[d], q[d]);
-        }
-      if (std::min(hi[0], hi2[0]) - std::max(lo[0], lo2[0]) <= 1e-9 ||
-          std::min(hi[1], hi2[1]) - std::max(lo[1], lo2[1]) <= 1e-9)
-        continue;
+  auto apart = [](const Box& x, const Box& y) {
+    return std::min(x[1], y[1]) - std::max(x[0], y[0]) <= 1e-9 ||
+           std::min(x[3], y[3]) - std::max(x[2], y[2]) <= 1e-9;
+  };
+  if (apart(step_box_[r], step_box_[o])) return pair_overlap_.emplace(key, both).first->second;
+  for (std::size_t ia = 0; ia < step_polygons_[r].size(); ++ia)
+    for (std::size_t ib = 0; ib < step_polygons_[o].size(); ++ib) {
+      if (apart(step_boxes_[r][ia], step_boxes_[o][ib])) continue;
+      const FacePolygon& pa = step_polygons_[r][ia];
+      const FacePolygon& pb = step_polygons_[o][ib];
       if (const double area = overlap_fraction(pa, pb, -1, -1); area > 1e-9) {
         Overlap v{area, {1e300, 1e300}, {-1e300, -1e300}};
         for (const Point2& q : clip_poly_)
@@ -533,6 +527,8 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
   std::vector<double>& depth = depth_;
   depth.resize(nodes_.size());
   step_polygons_.resize(nodes_.size());
+  step_boxes_.resize(nodes_.size());
+  step_box_.resize(nodes_.size());
   pair_overlap_.clear();
   FacePolygon& shifted = shifted_;
   contributions_.clear();
@@ -550,9 +546,18 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
     // face's edge cells is not over honeycomb any more.
     if (std::min(behind, depth[k]) > spec_.block.depth + 1.0) continue;
     step_polygons_[k].clear();
+    step_boxes_[k].clear();
+    step_box_[k] = {1e300, -1e300, 1e300, -1e300};
     for (const FacePolygon& poly : c.footprint) {
       const auto [i0, i1, j0, j1] = shift_footprint(poly, a, b, shifted);
       step_polygons_[k].push_back(shifted);
+      Box box{1e300, -1e300, 1e300, -1e300};
+      for (const Point2& q : shifted)
+        box = {std::min(box[0], q[0]), std::max(box[1], q[0]), std::min(box[2], q[1]),
+               std::max(box[3], q[1])};
+      step_boxes_[k].push_back(box);
+      step_box_[k] = {std::min(step_box_[k][0], box[0]), std::max(step_box_[k][1], box[1]),
+                      std::min(step_box_[k][2], box[2]), std::max(step_box_[k][3], box[3])};
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
           const std::size_t cell = std::size_t(j) * std::size_t(nu_) + std::size_t(i);

@@ -183,6 +183,9 @@ class CrushableBarrier {
   std::vector<double> node_force_, swept_, depth_;  // per candidate
   FacePolygon shifted_;
   std::vector<std::vector<FacePolygon>> step_polygons_;  // per candidate, on the face this step
+  using Box = std::array<double, 4>;                     // a0, a1, b0, b1
+  std::vector<std::vector<Box>> step_boxes_;             // their bounding boxes
+  std::vector<Box> step_box_;                            // all of a candidate's
   // What two candidates both cover on the face this step, by the pair: each polygon pair's
   // intersection, its area (mm^2) and bounding box, and its fraction of cell (i, j).
   struct Overlap {
