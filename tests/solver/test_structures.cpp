@@ -13,6 +13,7 @@
 #include <string>
 
 #include "../section/test_sections.hpp"
+#include "macrocrash/core/input_error.hpp"
 #include "macrocrash/elements/joint_core.hpp"
 #include "macrocrash/elements/superbeam.hpp"
 #include "macrocrash/section/analysis.hpp"
@@ -450,6 +451,87 @@ TEST(JointCoreStiffness, TurnsAboutEachAxisWithTheBranchsBendingAboutThatAxis) {
   EXPECT_NEAR(k[0] / k[1], Iz / Iy, 0.01 * Iz / Iy);
   // 10 x 4 E I / L over the branch's 300 mm.
   EXPECT_NEAR(k[3], 10 * 4 * 210 * Iy / 300, 0.01 * 10 * 4 * 210 * Iy / 300);
+}
+
+// The seed's T joint of two 60 x 60 x 1.5 mm tubes, the post (`post_type`) standing on the
+// face from node 13 at z = `foot`, pushed down along its axis at `speed` for `end_time`.
+std::string tee_pushed(const std::string& post_type, double foot, const std::string& speed,
+                       double end_time) {
+  return "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+         "sections: {tube: {shape: rectangle, width: 60 mm, height: 60 mm, thickness: 1.5 mm, "
+         "material: steel}}\n"
+         "nodes: {1: [-300, 0, 0], 2: [300, 0, 0], 3: [0, 0, 0], 13: [0, 0, " +
+         std::to_string(foot) +
+         "], 4: [0, 0, 330]}\n"
+         "members:\n"
+         "  - {id: 1, nodes: [1, 3], type: superbeam, section: tube, orientation: [0, 0, 1]}\n"
+         "  - {id: 2, nodes: [3, 2], type: superbeam, section: tube, orientation: [0, 0, 1]}\n"
+         "  - {id: 3, nodes: [13, 4], type: " +
+         post_type +
+         ", section: tube, orientation: [1, 0, 0]}\n"
+         "joints: [{name: tee, core: 3, legs: [1, 2, 3], model: deformable}]\n"
+         "fixed: [{nodes: [1, 2, 3], dofs: all}]\n"
+         "prescribed: [{nodes: [4], velocity: [0, 0, -" +
+         speed +
+         "], angular: [0, 0, 0], curve: [[0, 0], [10 ms, 1], [1000 ms, 1]]}]\n"
+         "control: {end_time: " +
+         std::to_string(end_time) + "}\n";
+}
+
+TEST(JointCoreLimits, APostPushedThroughTheFaceBottomsOutOnTheFarWall) {
+  // Pushed 155 mm down at 1 m/s, the post folds the side walls flat once the dent is
+  // 60 - 2 x 1.5 = 57 mm, and then bears on the far wall: the dent stops there and the force
+  // rises above the folded walls' (a review: it went on to a 155 mm dent through the 60 mm tube,
+  // the force falling to 6.4 kN).
+  Simulation sim(testing::model_from(tee_pushed("superbeam", 30, "1 m/s", 160), "tee_deep"));
+  const elements::JointCoreGroup* core = nullptr;
+  for (const auto& g : sim.groups())
+    if (auto* c = dynamic_cast<const elements::JointCoreGroup*>(g.get())) core = c;
+  ASSERT_NE(core, nullptr);
+  double force_at_45 = 0, force_at_end = 0;
+  while (sim.time() < 160) {
+    sim.compute();
+    if (core->state[0].dent < 45) force_at_45 = std::abs(core->state[0].force[2]);
+    force_at_end = std::abs(core->state[0].force[2]);
+    sim.advance();
+  }
+  std::printf(
+      "measured: post pushed through: dent %.2f mm, force %.2f kN at 45 mm, %.2f kN at "
+      "the end\n",
+      core->state[0].dent, force_at_45, force_at_end);
+  EXPECT_LE(core->state[0].dent, 57.0 + 3.0);
+  EXPECT_GT(force_at_end, force_at_45);
+}
+
+TEST(JointCoreLimits, ABranchMustStandOnTheFace) {
+  // The foot 100 mm above the face (z = 130 where the face is at 30): refused, naming the gap.
+  try {
+    Simulation sim(testing::model_from(tee_pushed("superbeam", 130, "0.5 m/s", 20), "tee_far"));
+    FAIL() << "a branch 100 mm off the face was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message.find("branch 3 ends 130 mm from the core node along its axis, but the "
+                             "through-member's face is 30 mm from it"),
+              std::string::npos)
+        << e.message;
+  }
+}
+
+TEST(JointCoreLimits, ABeamBranchIsRatedAgainstItsPlasticResultants) {
+  // A beam post of the same tube: sigma_y A = 0.25 x 354 = 88.5 kN axially against the core's
+  // 50.6 kN: weak (it was rated strong, its ratios null, while its core collapsed).
+  const Simulation sim(testing::model_from(tee_pushed("beam", 30, "0.5 m/s", 20), "tee_beam"));
+  const elements::JointCoreGroup* core = nullptr;
+  for (const auto& g : sim.groups())
+    if (auto* c = dynamic_cast<const elements::JointCoreGroup*>(g.get())) core = c;
+  ASSERT_NE(core, nullptr);
+  const auto& p = core->props[0];
+  const double area = 4 * 60 * 1.5;  // mid-surface box
+  std::printf("measured: beam post: leg axial %.2f kN, core %.2f kN\n", p.leg_axial,
+              p.capacities.axial);
+  EXPECT_NEAR(p.leg_axial, 0.25 * area, 0.02 * 0.25 * area);
+  EXPECT_LT(p.capacities.axial / p.leg_axial, 1.0);
+  EXPECT_GT(p.leg_in_plane, 0);
+  EXPECT_GT(p.leg_out_of_plane, 0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "macrocrash/core/rotation.hpp"
 
@@ -175,8 +176,15 @@ void JointCoreGroup::update(const solver::NodeStore& nodes, double dt, std::size
     // of the surface the trial lies beyond; an action that would change sign is held at zero
     // (the edge of that face) and the others returned again.
     const std::array<int, 3> action{2, 4, 3};  // N along z, M_ip about y, M_op about x
-    const std::array<double, 3> capacity{c.axial * residual, c.in_plane * residual,
-                                         c.out_of_plane * residual};
+    // Bottomed out: once the dent has folded the side walls flat (the face on the far face, two
+    // wall thicknesses apart), a push meets the far wall and the branch bears on the whole
+    // through-member: the core is elastic in compression beyond (before, the side walls' law
+    // carried on past its flat fold and the branch went 155 mm through a 60 mm tube).
+    const double flat = p.geometry.chord_depth - 2 * p.geometry.chord_thickness;
+    const bool bottomed = s.dent >= flat && q[2] < 0;
+    const std::array<double, 3> capacity{
+        bottomed ? std::numeric_limits<double>::infinity() : c.axial * residual,
+        c.in_plane * residual, c.out_of_plane * residual};
     std::array<bool, 3> held{false, false, false};
     std::array<double, 3> sign{};
     for (int k = 0; k < 3; ++k)

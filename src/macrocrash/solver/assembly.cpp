@@ -180,6 +180,28 @@ std::unique_ptr<elements::JointCoreGroup> Simulation::joint_cores(
       g.branch_depth = depth_is_width ? bs.width : bs.height;
       g.branch_width = depth_is_width ? bs.height : bs.width;
       g.yield = m.materials[std::size_t(m.sections[std::size_t(chord.section)].material)].yield;
+      // The mechanisms are those of a branch standing on the face, within it (a foot 100 mm
+      // above the face, 20 mm inside the tube, or overhanging a side wall ran with the
+      // capacities of one standing on it).
+      {
+        const Vec3 from_core = x_end - xc;
+        const double height = from_core.dot(normal), across = from_core.dot(E.col(1));
+        const double tolerance = std::max(1.0, 0.05 * g.chord_depth);
+        if (std::abs(height - 0.5 * g.chord_depth) > tolerance)
+          throw error_at(
+              j.source,
+              fmt::format("joint '{}': branch {} ends {:.4g} mm from the core node along its axis, "
+                          "but the through-member's face is {:.4g} mm from it: the branch must "
+                          "stand on the face (within {:.3g} mm)",
+                          j.name, branch.id, height, 0.5 * g.chord_depth, tolerance));
+        if (std::abs(across) + 0.5 * g.branch_width > 0.5 * g.face_width + tolerance)
+          throw error_at(j.source,
+                         fmt::format("joint '{}': branch {} ({:.4g} mm wide, {:.4g} mm off the "
+                                     "face's centre line) does not fit on the through-member's "
+                                     "{:.4g} mm face: a deformable core needs the branch within "
+                                     "the face",
+                                     j.name, branch.id, g.branch_width, across, g.face_width));
+      }
       elements::JointCoreProperties p;
       p.geometry = g;
       p.capacities = elements::core_capacities(g);
@@ -203,6 +225,10 @@ std::unique_ptr<elements::JointCoreGroup> Simulation::joint_cores(
                      kStiffer * 4 * bm.E * I_about_y / L,
                      kStiffer * bm.E / (2 * (1 + bm.nu)) * b_sec.J / L};
       p.branch = branch.id;
+      // A beam branch: its fully plastic resultants (docs/derivations.md §7); a SuperBeam's below.
+      p.leg_axial = bm.yield * b_sec.area;
+      p.leg_in_plane = bm.yield * (depth_is_width ? b_sec.Zz : b_sec.Zy);
+      p.leg_out_of_plane = bm.yield * (depth_is_width ? b_sec.Zy : b_sec.Zz);
       for (const auto& group : groups_)
         if (const auto* sb = dynamic_cast<const elements::SuperBeamGroup*>(group.get()))
           for (std::size_t i = 0; i < sb->size(); ++i)
