@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "macrocrash/section/analysis.hpp"
 #include "macrocrash/section/section_report.hpp"
 #include "test_materials.hpp"
+#include "test_sections.hpp"
 
 namespace macrocrash {
 namespace {
@@ -90,6 +92,52 @@ TEST(TriggerAdvice, DentDepthFollowsTheDentedWallsThickness) {
   EXPECT_TRUE(t == 2.0 || t == 1.0);
   const std::string depth = t == 2.0 ? "depth 1.0-2.0 mm" : "depth 0.5-1.0 mm";
   EXPECT_NE(fix.find(depth), std::string::npos) << fix;
+}
+
+TEST(TriggerAdvice, DentsTheWidestFacesHoweverTheWallsAreListed) {
+  // A 100 x 50 x 1.2 mm tube as a rectangle and as walls listed forwards and backwards: the
+  // pattern's two sets are the solution's to swap, and the advice names the 100 mm faces in
+  // each (listed backwards it named the 50 mm faces; a review).
+  const section::SectionSpec rect = testing::rectangle(100, 50, 1.2);
+  section::SectionSpec forwards;
+  forwards.shape = section::Shape::walls;
+  forwards.polylines = {{{{-50, -25}, {50, -25}, {50, 25}, {-50, 25}}, true, {1.2, 1.2, 1.2, 1.2}}};
+  section::SectionSpec backwards = forwards;
+  backwards.polylines[0].points = {{-50, 25}, {50, 25}, {50, -25}, {-50, -25}};
+  for (const section::SectionSpec* s :
+       std::vector<const section::SectionSpec*>{&rect, &forwards, &backwards}) {
+    const auto r = section::analyse(*s, testing::mild_steel_250(), {});
+    const std::vector<int> ids = named_walls(trigger_fix(r));
+    ASSERT_EQ(ids.size(), 2u) << trigger_fix(r);
+    for (const int id : ids) EXPECT_NEAR(r.walls[std::size_t(id - 1)].length, 100, 1e-9);
+  }
+}
+
+TEST(GlobalBuckling, TakesThePeakTheMemberMeetsWithAVelocity) {
+  // The 54 x 54 x 1.4 mm tube, 3000 mm long, at 10 m/s with Cowper-Symonds D = 40.4 /s, q = 5:
+  // its first-fold peak is 75.6 kN static, 2.086 times that at the strain rate; the Euler load
+  // of 135.4 kN lies between, so the member buckles globally (with the static peak it was
+  // passed as below its critical length). The critical length is that of the dynamic peak.
+  const section::SectionSpec s = testing::rectangle(54, 54, 1.4);
+  material::Material m = testing::mild_steel_250();
+  m.strain_rate = material::CowperSymonds{40.4e-3, 5};
+  section::AnalysisOptions o;
+  o.velocity = 10;
+  o.length = 3000;
+  const auto r = section::analyse(s, m, o);
+  const double peak = r.peak_force * r.dynamic_factor;
+  std::printf("measured: peak %.2f kN static, %.2f kN dynamic, Euler %.1f kN, critical %.0f mm\n",
+              r.peak_force, peak, r.euler_load, r.critical_length);
+  ASSERT_GT(peak, r.euler_load);
+  ASSERT_LT(r.peak_force, r.euler_load);
+  bool buckles = false;
+  for (const auto& f : r.findings)
+    buckles =
+        buckles || (f.severity == "error" && f.message.find("Euler load") != std::string::npos);
+  EXPECT_TRUE(buckles);
+  // Clamped ends: 4 pi^2 E I / Lc^2 = the dynamic peak.
+  EXPECT_NEAR(r.euler_load * 3000 * 3000 / (r.critical_length * r.critical_length), peak,
+              1e-6 * peak);
 }
 
 TEST(WallList, TextAndJsonShowTheWallNumbersEndsAndThickness) {

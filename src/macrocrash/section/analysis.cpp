@@ -573,7 +573,10 @@ SectionResult analyse(const SectionSpec& spec, const material::Material& mat,
     // Euler load of the member, clamped at both ends (K = 0.5, theory.md §1.9).
     const double KL = 0.5 * *opt.length;
     r.euler_load = pi * pi * mat.E * props.I_min / (KL * KL);
-    r.critical_length = 2 * pi * std::sqrt(mat.E * props.I_min / r.peak_force);
+    // At the peak the member meets, the dynamic one with a velocity (the crush curve's first
+    // point): with the static peak a 3000 mm tube crushed at 10 m/s was found below its
+    // critical length while its 157.7 kN peak exceeded the 135.4 kN Euler load.
+    r.critical_length = 2 * pi * std::sqrt(mat.E * props.I_min / (r.peak_force * r.dynamic_factor));
   }
 
   // Crush curve, energy and stop distance.

@@ -57,13 +57,13 @@ std::vector<Finding> design_checks(const CheckInput& in, const SectionResult& r)
         const double deg = p.central_angle * 180 / pi;
         if (deg < 45) {
           add("error", sfe_where(er),
-              fmt::format(FMT_COMPILE("central angle {:.0f} deg is too sharp: the "
+              fmt::format(FMT_COMPILE("central angle {:.1f} deg is too sharp: the "
                                       "lobes of the two walls touch as they fold"),
                           deg),
               "open the angle to at least 60 deg");
         } else if (deg < 60) {
           add("warning", sfe_where(er),
-              fmt::format(FMT_COMPILE("central angle {:.0f} deg is sharp: the "
+              fmt::format(FMT_COMPILE("central angle {:.1f} deg is sharp: the "
                                       "walls come close to contact in each lobe"),
                           deg),
               "open the angle to at least 60 deg");
@@ -79,11 +79,14 @@ std::vector<Finding> design_checks(const CheckInput& in, const SectionResult& r)
                         "the asymmetric fold rolls H tan(phi0) = {:.1f} mm of wall round the "
                         "corner but the shorter arm is {:.1f} mm: neighbouring lobes interfere"),
                     roll, arm),
-                fmt::format(
-                    FMT_COMPILE(
-                        "reduce the central angle below {:.0f} deg or widen the adjacent walls "
-                        "to at least {:.1f} mm"),
-                    max_deg, 2 * roll));
+                // A smaller angle only where it stays clear of check 1's sharp corners (60 deg):
+                // a 3 mm wall's corner "below 14 deg" would be an error there.
+                max_deg >= 60
+                    ? fmt::format(FMT_COMPILE("reduce the central angle below {:.0f} deg or widen "
+                                              "the adjacent walls to at least {:.1f} mm"),
+                                  max_deg, 2 * roll)
+                    : fmt::format(FMT_COMPILE("widen the adjacent walls to at least {:.1f} mm"),
+                                  2 * roll));
           }
         }
         if (el.walls.size() == 2 && deg > 170)
@@ -133,8 +136,8 @@ std::vector<Finding> design_checks(const CheckInput& in, const SectionResult& r)
         if (wall.length / t > 100)
           add("warning", wall_where(g, w),
               fmt::format(
-                  FMT_COMPILE("width-to-thickness ratio {:.0f} is above 100: elastic buckling and "
-                              "irregular folding are likely"),
+                  FMT_COMPILE("width-to-thickness ratio {:.1f} is above 100: elastic buckling "
+                              "and irregular folding are likely"),
                   wall.length / t),
               "thicker sheet or narrower faces");
       } else {
@@ -161,7 +164,7 @@ std::vector<Finding> design_checks(const CheckInput& in, const SectionResult& r)
           add("error", wall_where(g, w),
               fmt::format(
                   FMT_COMPILE(
-                      "spot-weld pitch {:.1f} mm exceeds the fold length 2H = {:.1f} mm: the "
+                      "spot-weld pitch {:.2f} mm exceeds the fold length 2H = {:.2f} mm: the "
                       "flanges separate inside a lobe"),
                   p, 2 * H),
               fmt::format(FMT_COMPILE("reduce the pitch to at most H = {:.1f} mm"), H));
@@ -169,7 +172,7 @@ std::vector<Finding> design_checks(const CheckInput& in, const SectionResult& r)
           add("warning", wall_where(g, w),
               fmt::format(
                   FMT_COMPILE(
-                      "spot-weld pitch {:.1f} mm exceeds the fold half-length H = {:.1f} mm: "
+                      "spot-weld pitch {:.2f} mm exceeds the fold half-length H = {:.2f} mm: "
                       "some half-folds hold no weld"),
                   p, H),
               fmt::format(FMT_COMPILE("reduce the pitch to at most {:.1f} mm"), H));
@@ -179,12 +182,14 @@ std::vector<Finding> design_checks(const CheckInput& in, const SectionResult& r)
   // 5. Global buckling (theory.md §1.9).
   if (in.options.length) {
     const double L = *in.options.length;
-    if (r.euler_load < r.peak_force)
+    const double peak = r.peak_force * r.dynamic_factor;  // with a velocity, the dynamic peak
+    if (r.euler_load < peak)
       add("error", "member",
           fmt::format(
-              FMT_COMPILE("peak force {:.1f} kN exceeds the Euler load {:.1f} kN of the {:.0f} mm "
-                          "member (clamped ends): it bends globally instead of folding"),
-              r.peak_force, r.euler_load, L),
+              FMT_COMPILE(
+                  "peak force {:.1f} kN{} exceeds the Euler load {:.1f} kN of the {:.0f} mm "
+                  "member (clamped ends): it bends globally instead of folding"),
+              peak, r.dynamic_factor != 1.0 ? " (dynamic)" : "", r.euler_load, L),
           fmt::format(
               FMT_COMPILE("shorten the member below the critical length {:.0f} mm, stiffen the "
                           "section, or trigger it to lower the peak force"),
@@ -216,10 +221,20 @@ std::vector<Finding> design_checks(const CheckInput& in, const SectionResult& r)
                   "{:.0f} mm is not reached"),
               c.kinetic_energy * 1e-3, c.absorbable_energy * 1e-3, c.useful_stroke,
               (c.kinetic_energy - c.absorbable_energy) * 1e-3, r.stop_distance.value_or(0)),
-          fmt::format(
-              FMT_COMPILE("a member of at least {:.0f} mm (kappa L above the stop distance), a "
-                          "stronger section, or less impact energy"),
-              r.stop_distance.value_or(0) / r.effective_crush_ratio));
+          [&] {
+            const double longer = r.stop_distance.value_or(0) / r.effective_crush_ratio;
+            // A member that long may buckle globally: then the section, not the length.
+            if (r.critical_length > 0 && longer > r.critical_length)
+              return fmt::format(
+                  FMT_COMPILE("a stronger section or less impact energy (a member long enough, "
+                              "{:.0f} mm, would be beyond the {:.0f} mm critical length for "
+                              "global buckling)"),
+                  longer, r.critical_length);
+            return fmt::format(
+                FMT_COMPILE("a member of at least {:.0f} mm (kappa L above the stop distance), "
+                            "a stronger section, or less impact energy"),
+                longer);
+          }());
     }
   }
   // 6. Trigger (design-checks.md rule 6).
@@ -227,9 +242,22 @@ std::vector<Finding> design_checks(const CheckInput& in, const SectionResult& r)
   if (ratio > 2) {
     // Dent the walls that fold inward in the first lobe (one set of the pattern: two opposite
     // faces of a square tube), as deep as half to one of their own thickness.
-    std::vector<const WallResult*> dented;
-    for (const auto& w : r.walls)
-      if (w.first_lobe == "in") dented.push_back(&w);
+    // Of the pattern's two sets (in and out alternate, and which is which is the solution's
+    // choice), the one of the widest walls: the advice must not depend on the order the walls
+    // are listed in (a 100 x 50 tube's trigger moved from its 100 mm to its 50 mm faces with the
+    // walls listed backwards). Dents there are the shallower change to the section's mean force.
+    std::vector<const WallResult*> dented, other;
+    double in_width = 0, out_width = 0;
+    for (const auto& w : r.walls) {
+      if (w.first_lobe == "in") {
+        dented.push_back(&w);
+        in_width = std::max(in_width, w.length);
+      } else if (w.first_lobe == "out") {
+        other.push_back(&w);
+        out_width = std::max(out_width, w.length);
+      }
+    }
+    if (!other.empty() && out_width > in_width * (1 + 1e-9)) dented.swap(other);
     if (dented.empty())  // every wall folds the same way: all of them, a groove round the cell
       for (const auto& w : r.walls)
         if (!w.first_lobe.empty()) dented.push_back(&w);

@@ -24,6 +24,7 @@ nlohmann::json to_json(const SectionResult& r) {
   j["effective_crush_ratio"] = r.effective_crush_ratio;
   j["effective_crush_per_lobe_mm"] = r.effective_crush_per_lobe;
   j["peak_force_kN"] = r.peak_force;
+  j["dynamic_peak_force_kN"] = r.peak_force * r.dynamic_factor;
   j["later_peak_force_kN"] = r.later_peak_force;
   j["stack_height_per_fold_mm"] = r.stack_height_per_fold;
   j["squash_load_kN"] = r.squash_load;
@@ -133,6 +134,7 @@ std::string text_report(const SectionResult& r) {
     row("mean crushing force (dynamic)", r.mean_force, "kN");
   }
   row("peak (first-fold) force", r.peak_force, "kN");
+  if (r.dynamic_factor != 1.0) row("peak force (dynamic)", r.peak_force * r.dynamic_factor, "kN");
   row("peak of the later lobes", r.later_peak_force, "kN");
   row("squash load (area x flow stress)", r.squash_load, "kN");
   if (r.folding_mechanism_force > r.squash_load)
