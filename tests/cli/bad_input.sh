@@ -83,6 +83,7 @@ cl() { expect_refused "$1" "command line" "$2" none section "$EXAMPLE" --json ou
 cl option-crush-mass "--crush: expected a length" --crush 3kg --csv out.csv
 cl option-velocity-not-a-number "--velocity: expected a number" --velocity abc
 cl option-mass-without-velocity "--mass: a striking mass needs --velocity" --mass 10kg
+cl option-velocity-too-fast "--velocity: at most 10000 m/s" --velocity 20000m/s
 cl option-crush-zero "--crush: must be positive" --crush 0
 cl option-crush-negative "--crush: must be positive" --crush -5mm
 cl option-crush-nan "--crush:" --crush nan

@@ -38,8 +38,13 @@ int run_section(const SectionArgs& a) {
     auto input = section::read_section_file(a.file);
     section::AnalysisOptions opt;
     if (!a.crush.empty()) opt.crush = option_value(a.crush, units::kLength, "--crush");
-    if (!a.velocity.empty())
+    if (!a.velocity.empty()) {
       opt.velocity = option_value(a.velocity, units::kVelocity, "--velocity");
+      // As a model's velocities are bounded (model_reader.cpp): beyond a crash or a bullet.
+      if (*opt.velocity > 1e4)
+        throw InputError{"command line", 0, 0, "--velocity",
+                         "at most 10000 m/s (beyond a crash or a bullet)"};
+    }
     if (!a.mass.empty()) opt.mass = option_value(a.mass, units::kMass, "--mass");
     opt.length = input.length;
     if (!a.length.empty()) opt.length = option_value(a.length, units::kLength, "--length");
