@@ -116,6 +116,7 @@ SectionSpec read_section_map(const Reader& in, const YAML::Node& s, const std::s
     in.expect_map(s, key, with(with(common, {"walls", "spotwelds"}), extras));
     spec.shape = Shape::walls;
     const YAML::Node walls = in.require(s, key, "walls");
+    std::vector<std::pair<YAML::Node, std::string>> thickness_nodes;  // per polyline
     if (!walls.IsSequence() || walls.size() == 0)
       in.fail(walls, key + ".walls", "expected a list of polylines");
     for (std::size_t i = 0; i < walls.size(); ++i) {
@@ -145,7 +146,36 @@ SectionSpec read_section_map(const Reader& in, const YAML::Node& s, const std::s
       for (const auto& p : pl.points)
         if (p.cwiseAbs().maxCoeff() > kMaxDimension)
           in.fail(pts, k + ".points", "a point lies more than 10 m from the origin");
+      // As the other shapes' walls: no sheet thinner than a micrometre, and none thicker than
+      // half the section's smallest extent (a 1e-4 mm walls section came out at 2e-6 kN, a 60 mm
+      // wall on a 54 mm box was taken as thin-walled).
+      for (const double tj : pl.thickness)
+        if (tj < kThinnestWall)
+          in.fail(t, k + ".thickness",
+                  fmt::format("{:g} mm is implausibly thin (below {:g} mm)", tj, kThinnestWall));
+      thickness_nodes.emplace_back(t, k + ".thickness");
       spec.polylines.push_back(std::move(pl));
+    }
+    {
+      double lo_y = 1e300, hi_y = -1e300, lo_z = 1e300, hi_z = -1e300;
+      for (const auto& pl : spec.polylines)
+        for (const auto& q : pl.points) {
+          lo_y = std::min(lo_y, q.x());
+          hi_y = std::max(hi_y, q.x());
+          lo_z = std::min(lo_z, q.y());
+          hi_z = std::max(hi_z, q.y());
+        }
+      // A single flat wall (a strip) has no depth: its length is its extent.
+      const double extent = std::max(hi_y - lo_y, hi_z - lo_z),
+                   other = std::min(hi_y - lo_y, hi_z - lo_z);
+      const double smallest = other > 0 ? other : extent;
+      for (std::size_t i = 0; i < spec.polylines.size(); ++i)
+        for (const double tj : spec.polylines[i].thickness)
+          if (2 * tj > smallest)
+            in.fail(thickness_nodes[i].first, thickness_nodes[i].second,
+                    fmt::format("{:g} mm is not thin-walled: more than half the section's smallest "
+                                "extent ({:g} mm)",
+                                tj, smallest));
     }
     if (const YAML::Node sw = s["spotwelds"]) {
       if (!sw.IsSequence()) in.fail(sw, key + ".spotwelds", "expected a list");
