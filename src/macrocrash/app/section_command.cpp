@@ -34,8 +34,11 @@ double option_value(const std::string& text, units::Dimension d, const char* nam
 }
 
 int run_section(const SectionArgs& a) {
+  int section_line = 0, section_column = 0;
   try {
     auto input = section::read_section_file(a.file);
+    section_line = input.line;
+    section_column = input.column;
     section::AnalysisOptions opt;
     if (!a.crush.empty()) opt.crush = option_value(a.crush, units::kLength, "--crush");
     if (!a.velocity.empty()) {
@@ -74,7 +77,13 @@ int run_section(const SectionArgs& a) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const section::GeometryError& e) {
-    std::cerr << a.file << ": section." << e.where << ": " << e.message << "\n";
+    // At the section map, under its own key once ("section.section" before).
+    std::cerr << InputError{a.file, section_line, section_column,
+                            e.where == "section" || e.where.empty() ? "section"
+                                                                    : "section." + e.where,
+                            e.message}
+                     .what()
+              << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "macrocrash section: internal error: " << e.what() << "\n";

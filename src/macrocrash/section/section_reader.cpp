@@ -288,6 +288,10 @@ SectionInput read_section_file(const std::string& path) {
   in.expect_map(root, "", {"section", "material"});
   SectionInput out;
   const YAML::Node s = in.require(root, "", "section");
+  if (s.Mark().line >= 0) {
+    out.line = s.Mark().line + 1;
+    out.column = s.Mark().column + 1;
+  }
   out.spec = read_section_map(in, s, "section", {});
   check_section_geometry(in, s, "section", out.spec);
   if (s["length"]) out.length = in.positive(s["length"], "section.length", u::kLength, 1e6);

@@ -17,6 +17,7 @@ struct SectionInput {
   SectionSpec spec;
   material::Material material;
   std::optional<double> length;  // section.length: member length for the global checks
+  int line = 0, column = 0;      // where the section map starts in the file (messages)
 };
 
 // Throws InputError.
