@@ -103,6 +103,21 @@ const std::string kTubeAlongX =
     "members: [{id: 1, nodes: [1, 2], type: beam, section: tube, elements: 4}]\n"
     "elements: [{type: mass, node: 2, mass: 5 kg}]\n";
 
+// That tube at 5 m/s end on into a 100 x 100 mm block 500 mm deep of `plateau` (E 100 MPa,
+// densifying at 80 %) in cells of `cells` mm, run to `end_time` ms.
+std::string tube_into_block(const std::string& plateau, const std::string& cells,
+                            const std::string& end_time) {
+  return kTubeAlongX +
+         "initial_velocity: [{nodes: all, velocity: [-5 m/s, 0, 0]}]\n"
+         "barriers:\n"
+         "  - {name: block, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 100,\n"
+         "     height: 100, depth: 500, plateau_stress: " +
+         plateau +
+         ", modulus: 100 MPa,\n"
+         "     densification_strain: 0.8, cell_size: " +
+         cells + "}\n" + "control: {end_time: " + end_time + "}\n";
+}
+
 struct Impact {
   double max_crush = 0, peak = 0, impulse = 0, worst = 0, final_velocity = 0, barrier_energy = 0;
   double initial = 0, kinetic = 0;
@@ -260,17 +275,7 @@ TEST(Barrier, FootprintsBehindOneAnotherPressTheHoneycombOnce) {
   // m/s, with nothing charged to ploughing (the cells passed between them step by step had
   // charged 879 J of the 1000 J).
   for (const char* cells : {"10", "50"}) {
-    const auto m = testing::model_from(
-        kTubeAlongX +
-            "initial_velocity: [{nodes: all, velocity: [-5 m/s, 0, 0]}]\n"
-            "barriers:\n"
-            "  - {name: block, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 100,\n"
-            "     height: 100, depth: 500, plateau_stress: 0.5 MPa, modulus: 100 MPa,\n"
-            "     densification_strain: 0.8, cell_size: " +
-            std::string(cells) +
-            "}\n"
-            "control: {end_time: 45}\n",
-        "barrier_stacked");
+    const auto m = testing::model_from(tube_into_block("0.5 MPa", cells, "45"), "barrier_stacked");
     const Impact r = run(m, 45);
     std::printf("measured: tube end on, %s mm cells: peak %.4f kN, crush %.3f mm\n", cells, r.peak,
                 r.max_crush);
@@ -471,15 +476,7 @@ TEST(Barrier, TubeEndOnMeetsItWithItsOutline) {
   // A 40 x 30 x 1.5 mm tube along x strikes end-on: its footprint is the outline, the walls with
   // half their thickness, 41.5 x 31.5 = 1307.25 mm^2, so the block pushes with 1.30725 kN at
   // most (its plateau). The cells, 3 mm, do not fit the outline: the fractions they cover count.
-  const auto m = testing::model_from(
-      kTubeAlongX +
-          "initial_velocity: [{nodes: all, velocity: [-5 m/s, 0, 0]}]\n"
-          "barriers:\n"
-          "  - {name: block, point: [0, 0, 0], normal: [1, 0, 0], up: [0, 0, 1], width: 100,\n"
-          "     height: 100, depth: 500, plateau_stress: 1 MPa, modulus: 100 MPa,\n"
-          "     densification_strain: 0.8, cell_size: 3}\n"
-          "control: {end_time: 2}\n",
-      "barrier_tube");
+  const auto m = testing::model_from(tube_into_block("1 MPa", "3", "2"), "barrier_tube");
   Simulation sim(m);
   const double worst = testing::run_to(sim, 2);
   std::printf("measured: tube end-on peak %.6f kN, crush %.3f mm\n",

@@ -187,7 +187,7 @@ std::array<int, 2> CrushableBarrier::cell_range(double a, double b, int axis) co
 }
 
 double CrushableBarrier::covered_fraction(const FacePolygon& p, int i, int j) const {
-  const double a0 = -0.5 * spec_.block.width + i * du_, b0 = -0.5 * spec_.block.height + j * dv_;
+  const auto [a0, b0] = cell_corner(i, j);
   const double a1 = a0 + du_, b1 = b0 + dv_;
   if (p.size() == 4) {
     // An axis-aligned rectangle (most footprints: members along the face's axes, end-on boxes,
@@ -236,58 +236,36 @@ double CrushableBarrier::covered_fraction(const FacePolygon& p, int i, int j) co
   return poly.size() < 3 ? 0.0 : std::clamp(polygon_area(poly) / cell_area_, 0.0, 1.0);
 }
 
-double CrushableBarrier::overlap_fraction(const FacePolygon& a, const FacePolygon& b, int i,
-                                          int j) const {
-  // a within the cell (Sutherland-Hodgman against its sides), then within b, a convex
-  // counter-clockwise polygon, edge by edge; i < 0: a within b alone, as an area (mm^2).
-  const double a0 = -0.5 * spec_.block.width + i * du_, b0 = -0.5 * spec_.block.height + j * dv_;
+double CrushableBarrier::intersection_area(const FacePolygon& a, const FacePolygon& b) const {
+  // a clipped by each edge of b, a convex counter-clockwise polygon (Sutherland-Hodgman), into
+  // clip_poly_; its area, mm^2.
   FacePolygon& poly = clip_poly_;
   FacePolygon& next = clip_next_;
   poly = a;
-  auto clip = [&](auto&& in, auto&& cut) {
-    next.clear();
-    for (std::size_t k = 0; k < poly.size() && !poly.empty(); ++k) {
-      const Point2& s0 = poly[k];
-      const Point2& s1 = poly[(k + 1) % poly.size()];
-      if (in(s0)) next.push_back(s0);
-      if (in(s0) != in(s1)) next.push_back(cut(s0, s1));
-    }
-    poly.swap(next);
-  };
-  auto clip_axis = [&](int axis, double bound, bool keep_below) {
-    clip([&](const Point2& q) { return keep_below ? q[axis] <= bound : q[axis] >= bound; },
-         [&](const Point2& s0, const Point2& s1) {
-           const double t = (bound - s0[axis]) / (s1[axis] - s0[axis]);
-           return Point2{s0[0] + t * (s1[0] - s0[0]), s0[1] + t * (s1[1] - s0[1])};
-         });
-  };
-  if (i >= 0) {
-    clip_axis(0, a0, false);
-    clip_axis(0, a0 + du_, true);
-    clip_axis(1, b0, false);
-    clip_axis(1, b0 + dv_, true);
-  }
   for (std::size_t k = 0; k < b.size() && poly.size() >= 3; ++k) {
     const Point2& e0 = b[k];
     const Point2& e1 = b[(k + 1) % b.size()];
-    clip([&](const Point2& q) { return cross(e0, e1, q) >= 0; },
-         [&](const Point2& s0, const Point2& s1) {
-           const double d0 = cross(e0, e1, s0), d1 = cross(e0, e1, s1);
-           const double t = d0 / (d0 - d1);
-           return Point2{s0[0] + t * (s1[0] - s0[0]), s0[1] + t * (s1[1] - s0[1])};
-         });
+    next.clear();
+    for (std::size_t m = 0; m < poly.size(); ++m) {
+      const Point2& s0 = poly[m];
+      const Point2& s1 = poly[(m + 1) % poly.size()];
+      const double d0 = cross(e0, e1, s0), d1 = cross(e0, e1, s1);
+      if (d0 >= 0) next.push_back(s0);
+      if ((d0 >= 0) != (d1 >= 0)) {
+        const double t = d0 / (d0 - d1);
+        next.push_back({s0[0] + t * (s1[0] - s0[0]), s0[1] + t * (s1[1] - s0[1])});
+      }
+    }
+    poly.swap(next);
   }
-  if (poly.size() < 3) return 0.0;
-  return i >= 0 ? std::clamp(polygon_area(poly) / cell_area_, 0.0, 1.0)
-                : std::max(0.0, polygon_area(poly));
+  return poly.size() < 3 ? 0.0 : std::max(0.0, polygon_area(poly));
 }
 
 double CrushableBarrier::Overlap::in_cell(int i, int j, const CrushableBarrier& b) const {
   // The overlap's area spread evenly over its bounding box: exact for two rectangles along the
   // face's axes (most footprints), within the box's share otherwise (turned footprints, whose
   // exact clipping cell by cell cost more than the rest of the barrier).
-  const double a0 = -0.5 * b.spec_.block.width + i * b.du_,
-               b0 = -0.5 * b.spec_.block.height + j * b.dv_;
+  const auto [a0, b0] = b.cell_corner(i, j);
   const double wa = std::min(a0 + b.du_, hi[0]) - std::max(a0, lo[0]);
   const double wb = std::min(b0 + b.dv_, hi[1]) - std::max(b0, lo[1]);
   if (!(wa > 0 && wb > 0)) return 0.0;
@@ -312,7 +290,7 @@ const std::vector<CrushableBarrier::Overlap>& CrushableBarrier::footprints_overl
       if (apart(step_boxes_[r][ia], step_boxes_[o][ib])) continue;
       const FacePolygon& pa = step_polygons_[r][ia];
       const FacePolygon& pb = step_polygons_[o][ib];
-      if (const double area = overlap_fraction(pa, pb, -1, -1); area > 1e-9) {
+      if (const double area = intersection_area(pa, pb); area > 1e-9) {
         Overlap v{area, {1e300, 1e300}, {-1e300, -1e300}};
         for (const Point2& q : clip_poly_)
           for (std::size_t d = 0; d < 2; ++d) {
@@ -359,7 +337,7 @@ void CrushableBarrier::add_node(std::size_t node, const FootprintSource& source,
 }
 
 std::array<int, 4> CrushableBarrier::shift_footprint(const FacePolygon& poly, double a, double b,
-                                                     FacePolygon& shifted) const {
+                                                     FacePolygon& shifted, Box* box) const {
   shifted = poly;
   double a0 = std::numeric_limits<double>::infinity(), a1 = -a0, b0 = a0, b1 = -a0;
   for (Point2& q : shifted) {
@@ -369,6 +347,7 @@ std::array<int, 4> CrushableBarrier::shift_footprint(const FacePolygon& poly, do
     b0 = std::min(b0, q[1]);
     b1 = std::max(b1, q[1]);
   }
+  if (box) *box = {a0, a1, b0, b1};
   const auto [i0, i1] = cell_range(a0, a1, 0);
   const auto [j0, j1] = cell_range(b0, b1, 1);
   return {i0, i1, j0, j1};
@@ -549,12 +528,9 @@ void CrushableBarrier::apply(NodeStore& nodes, const std::vector<double>& contac
     step_boxes_[k].clear();
     step_box_[k] = {1e300, -1e300, 1e300, -1e300};
     for (const FacePolygon& poly : c.footprint) {
-      const auto [i0, i1, j0, j1] = shift_footprint(poly, a, b, shifted);
+      Box box;
+      const auto [i0, i1, j0, j1] = shift_footprint(poly, a, b, shifted, &box);
       step_polygons_[k].push_back(shifted);
-      Box box{1e300, -1e300, 1e300, -1e300};
-      for (const Point2& q : shifted)
-        box = {std::min(box[0], q[0]), std::max(box[1], q[0]), std::min(box[2], q[1]),
-               std::max(box[3], q[1])};
       step_boxes_[k].push_back(box);
       step_box_[k] = {std::min(step_box_[k][0], box[0]), std::max(step_box_[k][1], box[1]),
                       std::min(step_box_[k][2], box[2]), std::max(step_box_[k][3], box[3])};

@@ -142,15 +142,21 @@ class CrushableBarrier {
   // presses (`behind`: its node's depth behind the pressed face, the bumper's where it has one).
   void follow_rotation(Candidate& c, const Mat3& R, double behind);
   // A footprint polygon moved by (a, b) on the face into `shifted`, and the cells it can
-  // cover: {i0, i1, j0, j1}.
+  // cover: {i0, i1, j0, j1}; with `box`, its bounding box.
+  using Box = std::array<double, 4>;  // a0, a1, b0, b1
   std::array<int, 4> shift_footprint(const FacePolygon& poly, double a, double b,
-                                     FacePolygon& shifted) const;
+                                     FacePolygon& shifted, Box* box = nullptr) const;
+  // The corner of cell (i, j) with the least face coordinates (a, b).
+  std::array<double, 2> cell_corner(int i, int j) const {
+    return {-0.5 * spec_.block.width + i * du_, -0.5 * spec_.block.height + j * dv_};
+  }
   // Cell range [lo, hi] along one face axis that overlaps [a, b].
   std::array<int, 2> cell_range(double a, double b, int axis) const;
   // The fraction of cell (i, j) that a polygon (face coordinates) covers.
   double covered_fraction(const FacePolygon& p, int i, int j) const;
-  // The fraction of cell (i, j) that polygon a and the convex polygon b both cover.
-  double overlap_fraction(const FacePolygon& a, const FacePolygon& b, int i, int j) const;
+  // The area (mm^2) that polygon a and the convex polygon b both cover; the intersection is
+  // left in clip_poly_.
+  double intersection_area(const FacePolygon& a, const FacePolygon& b) const;
 
   model::Barrier spec_;
   Vec3 across_;
@@ -183,7 +189,6 @@ class CrushableBarrier {
   std::vector<double> node_force_, swept_, depth_;  // per candidate
   FacePolygon shifted_;
   std::vector<std::vector<FacePolygon>> step_polygons_;  // per candidate, on the face this step
-  using Box = std::array<double, 4>;                     // a0, a1, b0, b1
   std::vector<std::vector<Box>> step_boxes_;             // their bounding boxes
   std::vector<Box> step_box_;                            // all of a candidate's
   // What two candidates both cover on the face this step, by the pair: each polygon pair's

@@ -86,8 +86,8 @@ void Simulation::rigid_wall_contact() {
         const model::Wall& wall = walls_[w].spec;
         if (!walls_[w].applies[s] || wall.contact != model::ContactKind::kinematic) continue;
         const std::size_t c = j * nw + w;
-        const Vec3 x1 = nodes_.x[s] + dt * point_velocity(r);
         if (wall.solid) {
+          const Vec3 x1 = nodes_.x[s] + dt * point_velocity(r);
           const auto face = walls_[w].solid_face(nodes_.x[s], x1, walls_[w].reach[s], time_, dt);
           if (!face) continue;
           face_normal[c] = face->normal;
