@@ -362,44 +362,68 @@ void move_body_along_x(Simulation& sim, double dx) {
   sim.nodes().v[k].x() = dx / sim.dt();
 }
 
-TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
-  // The box's face (y = -10 to 70) pressing a straight 600 mm beam 0.2 mm deep: the member's
-  // force, the crush curve there (2 kN), lands on the beam's nodes with its resultant under
-  // the box's centre, y = 30, whether the member is 2, 3 or 6 elements. The samples fall every
-  // 20 mm from the member's end in all three (half the box's half size), six of them pressed,
-  // at y = -20 ... 80; what differs is the nodes between elements: at y = 0 for 2 and 6
-  // elements, none pressed for 3. Each sample stands for its piece of the member, half a piece
-  // at an element's end; a node between two elements, sampled by both, counted twice before
-  // and pulled the resultant to y = 25.7.
-  for (int n : {2, 3, 6}) {
-    const auto m = testing::model_from(
-        kSteelBar20 +
-            "nodes: {1: [0, -300, 0], 2: [0, 300, 0], 10: [41, 30, 0], 11: [61, 30, 0]}\n"
-            "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: " +
-            std::to_string(n) +
-            ", plastic: false}]\n"
-            "rigid_bodies:\n"
-            "  - {name: engine, nodes: [10, 11], mass: 20 kg, inertia: [1e5, 1e5, 1e5],\n"
-            "     contact: {box: {centre: [51, 30, 0], half_sizes: [40, 40, 40]}, crush: [[0, "
-            "0], [10 mm, 100 kN]]}}\n"
-            "control: {end_time: 1}\n",
-        "share_" + std::to_string(n));
-    // Built 1 mm clear (a member starting inside a skin is refused), then moved in, in one
-    // step, with the speed that takes it there.
-    Simulation sim(m);
-    move_body_along_x(sim, -1.2);
-    sim.compute();
-    double total = 0, moment = 0;
-    for (std::size_t i = 0; i < sim.nodes().size(); ++i) {
-      if (i == sim.rigid_body_node(0)) continue;
-      total += sim.nodes().f[i].x();
-      moment += sim.nodes().f[i].x() * sim.nodes().x[i].y();
-    }
-    const double penetration = 10 - 9.8;  // the section's face past the box's
-    std::printf("measured: %d elements: %.4f kN at y = %.4f mm\n", n, total, moment / total);
-    EXPECT_NEAR(total, -10 * penetration, 1e-9);
-    EXPECT_NEAR(moment / total, 30, 1e-9);
+// The box's face (y = -10 to 70) pressing the straight 600 mm bar along y of `members` (nodes
+// 1 and 2 at its ends, 3 at y = 0) 0.2 mm deep: built 1 mm clear (a member starting inside a
+// skin is refused), then moved in, in one step, with the speed that takes it there. Returns
+// the total force on the bar along x and the y where it acts.
+std::pair<double, double> bar_pressed_by_a_box(const std::string& members,
+                                               const std::string& name) {
+  const auto m = testing::model_from(
+      kSteelBar20 +
+          "nodes: {1: [0, -300, 0], 2: [0, 300, 0], 3: [0, 0, 0], 10: [41, 30, 0], 11: [61, 30, "
+          "0]}\n" +
+          members +
+          "rigid_bodies:\n"
+          "  - {name: engine, nodes: [10, 11], mass: 20 kg, inertia: [1e5, 1e5, 1e5],\n"
+          "     contact: {box: {centre: [51, 30, 0], half_sizes: [40, 40, 40]}, crush: [[0, "
+          "0], [10 mm, 100 kN]]}}\n"
+          "control: {end_time: 1}\n",
+      name);
+  Simulation sim(m);
+  move_body_along_x(sim, -1.2);
+  sim.compute();
+  double total = 0, moment = 0;
+  for (std::size_t i = 0; i < sim.nodes().size(); ++i) {
+    if (i == sim.rigid_body_node(0)) continue;
+    total += sim.nodes().f[i].x();
+    moment += sim.nodes().f[i].x() * sim.nodes().x[i].y();
   }
+  return {total, moment / total};
+}
+
+TEST(BodyContact, AMembersShareOfABoxsForceDoesNotDependOnItsElements) {
+  // The member's force, the crush curve at 0.2 mm (2 kN), lands on the beam's nodes with its
+  // resultant under the box's centre, y = 30, whether the member is 2, 3 or 6 elements. The
+  // samples fall every 20 mm from the member's end in all three (half the box's half size),
+  // six of them pressed, at y = -20 ... 80; what differs is the nodes between elements: at
+  // y = 0 for 2 and 6 elements, none pressed for 3. Each sample stands for its piece of the
+  // member, half a piece at an element's end; a node between two elements, sampled by both,
+  // counted twice before and pulled the resultant to y = 25.7.
+  for (int n : {2, 3, 6}) {
+    const auto [total, at] = bar_pressed_by_a_box(
+        "members: [{id: 1, nodes: [1, 2], type: beam, section: bar, elements: " +
+            std::to_string(n) + ", plastic: false}]\n",
+        "share_" + std::to_string(n));
+    const double penetration = 10 - 9.8;  // the section's face past the box's
+    std::printf("measured: %d elements: %.4f kN at y = %.4f mm\n", n, total, at);
+    EXPECT_NEAR(total, -10 * penetration, 1e-9);
+    EXPECT_NEAR(at, 30, 1e-9);
+  }
+}
+
+TEST(BodyContact, AStraightLineOfTwoMembersIsOneContactAsOneMemberIs) {
+  // The same bar as two members meeting at y = 0 under the box (a cross member modelled in two
+  // halves): one contact, the curve at the line's deepest point (2 kN), with its resultant
+  // under the box's centre, y = 30, as for one member. As two contacts, each took the whole
+  // curve at its own deepest point: 4 kN, the face twice as stiff.
+  const auto [total, at] = bar_pressed_by_a_box(
+      "members:\n"
+      "  - {id: 1, nodes: [1, 3], type: beam, section: bar, elements: 3, plastic: false}\n"
+      "  - {id: 2, nodes: [3, 2], type: beam, section: bar, elements: 3, plastic: false}\n",
+      "line_of_two");
+  std::printf("measured: two members: %.4f kN at y = %.4f mm\n", total, at);
+  EXPECT_NEAR(total, -10 * (10 - 9.8), 1e-9);
+  EXPECT_NEAR(at, 30, 1e-9);
 }
 
 TEST(BodyContact, AMemberIsThePrismOfItsSectionWithFlatEnds) {

@@ -10,6 +10,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
+#include <numeric>
+#include <vector>
 
 #include "macrocrash/solver/barrier.hpp"
 #include "macrocrash/solver/simulation.hpp"
@@ -31,6 +34,45 @@ std::vector<Vec3> box_corners(const Vec3& centre, const Mat3& axes, const Vec3& 
     corners.push_back(centre + axes * Vec3((i & 1 ? 1 : -1) * half[0], (i & 2 ? 1 : -1) * half[1],
                                            (i & 4 ? 1 : -1) * half[2]));
   return corners;
+}
+
+std::size_t Simulation::join_straight_members(std::size_t members) {
+  // Members that continue one another in a straight line through a node (a cross member
+  // modelled as two members meeting at the tunnel) are one line under a body's face, as the
+  // elements of one member are: one contact, its force the crush curve at the line's deepest
+  // point, shared by the points pressed. Each as its own contact with the whole curve, a face
+  // pressing the line at the node was twice as stiff as on the same line as one member
+  // (docs/derivations.md §16). Within 10 degrees of straight: the kick-downs and bends of a
+  // vehicle's rails (30-40 degrees) stay apart, a floor rail's 6-degree rise does not.
+  const double straight = std::cos(10.0 * std::numbers::pi / 180);
+  std::vector<std::size_t> parent(members);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto root = [&parent](std::size_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  std::map<std::size_t, std::vector<std::size_t>> at_node;  // node -> segments ending there
+  for (std::size_t g = 0; g < segments_.size(); ++g) {
+    at_node[segments_[g].a].push_back(g);
+    at_node[segments_[g].b].push_back(g);
+  }
+  // Away from the node along a segment, as the model is at the start.
+  auto away = [this](const ContactSegment& seg, std::size_t node) {
+    const Vec3 d = nodes_.x[seg.a == node ? seg.b : seg.a] - nodes_.x[node];
+    const double n = d.norm();
+    return n > 0 ? Vec3(d / n) : Vec3(Vec3::Zero());
+  };
+  for (const auto& [node, segs] : at_node)
+    for (std::size_t i = 0; i < segs.size(); ++i)
+      for (std::size_t j = i + 1; j < segs.size(); ++j) {
+        const ContactSegment &p = segments_[segs[i]], &q = segments_[segs[j]];
+        if (p.member == q.member) continue;
+        if (away(p, node).dot(away(q, node)) <= -straight) parent[root(p.member)] = root(q.member);
+      }
+  std::map<std::size_t, std::size_t> index;  // root -> contact
+  for (ContactSegment& seg : segments_)
+    seg.member = index.emplace(root(seg.member), index.size()).first->second;
+  return index.size();
 }
 
 void Simulation::assemble_body_contacts(const model::Model& m) {
@@ -55,6 +97,7 @@ void Simulation::assemble_body_contacts(const model::Model& m) {
                            std::array<Mat3, 2>{ia.frame, ib.frame}, g->ids[e]});
     }
   }
+  const std::size_t contacts = join_straight_members(member_of.size());
   for (std::size_t r = 0; r < m.rigid_bodies.size(); ++r) {
     const model::RigidBody& rb = m.rigid_bodies[r];
     if (!rb.contact) continue;
@@ -105,7 +148,7 @@ void Simulation::assemble_body_contacts(const model::Model& m) {
                                                       : "wall '" + wall.name + "'"));
       }
     }
-    skin.members.assign(member_of.size(), {});
+    skin.members.assign(contacts, {});
     // A body's own members ride with it and never enter it.
     for (std::size_t g = 0; g < segments_.size(); ++g)
       if (rigid_of_[segments_[g].a] != int(r) && rigid_of_[segments_[g].b] != int(r))

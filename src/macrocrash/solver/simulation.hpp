@@ -247,6 +247,8 @@ class Simulation {
   double barrier_frequency() const;  // highest contact frequency a barrier can give, 1/ms
   // Semi-rigid bodies' contact (body_contact.cpp).
   void assemble_body_contacts(const model::Model& m);
+  // Groups the contact segments' members into straight lines; returns how many contacts.
+  std::size_t join_straight_members(std::size_t members);
   void push_contact(std::size_t node, const Vec3& point, const Vec3& force);
   void body_contact();
   double skin_frequency() const;
