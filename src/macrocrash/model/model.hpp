@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <array>
+#include <cctype>
 #include <map>
 #include <optional>
 #include <string>
@@ -20,6 +21,18 @@
 namespace macrocrash::model {
 
 using Vec3 = Eigen::Vector3d;
+
+// How a name enters the history's column names (wall_NAME_force_kN, part_NAME_energy_J, ...):
+// ASCII letters and digits as they are, the bytes of UTF-8 characters kept, every other
+// character '_'. The reader refuses two names of a kind that come out the same.
+inline std::string history_name(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const auto b = static_cast<unsigned char>(c);
+    out += (b >= 0x80 || (b < 0x80 && std::isalnum(b))) ? c : '_';
+  }
+  return out;
+}
 
 struct Source {
   std::string file;

@@ -364,10 +364,36 @@ class ModelReader {
       if (const YAML::Node d = e["direction"]) s.direction = direction(d, key + ".direction");
       if (const YAML::Node c = e["curve"]) {
         s.curve = curve(c, key + ".curve", dx, dy, false);
+        // Force against elongation through the origin, pulling when longer and pushing when
+        // shorter: a curve that pushed a stretched spring on would feed its motion (a curve
+        // [[-5, 3], [0, 0], [5, -3]] took the run from 5 to 19 kJ of kinetic energy with
+        // -14 kJ of internal energy), and one off the origin loads the nodes at rest.
+        const Curve& given = s.curve;
+        const bool spans_zero = given.x.front() <= 0 && given.x.back() >= 0;
+        if (spans_zero && std::abs(given(0.0)) >
+                              1e-12 * given.max_abs_slope() * (given.x.back() - given.x.front()))
+          in_.fail(c, key + ".curve",
+                   "must pass through [0, 0] (no force at the length it starts at)");
+        if (given.x.front() > 0 || given.x.back() < 0)
+          in_.fail(c, key + ".curve", "must start at [0, 0] (its first point at no elongation)");
+        for (std::size_t i = 0; i < given.x.size(); ++i)
+          if (given.x[i] * given.y[i] < 0)
+            in_.fail(c[i], key + ".curve",
+                     "force against elongation: a spring pulls (force >= 0) when longer and "
+                     "pushes (force <= 0) when shorter");
         mirror_one_sided(s.curve);
       }
-      if (const YAML::Node k = e["stiffness"])
+      if (const YAML::Node k = e["stiffness"]) {
         s.stiffness = in_.positive(k, key + ".stiffness", dk, 1e12);
+        // The unloading stiffness bounds the force's elastic trial: below the curve's slope the
+        // force stayed on the stiffness line and never reached the curve (1 kN/mm against a
+        // curve of 10 kN/mm gave 9.95 kN at 11.5 mm where the curve holds 10 kN from 1 mm).
+        if (!s.curve.empty() && s.stiffness < s.curve.max_abs_slope() * (1 - 1e-9))
+          in_.fail(k, key + ".stiffness",
+                   fmt::format("must be at least the curve's steepest slope ({:.6g}): it is the "
+                               "unloading stiffness, and below it loading never reaches the curve",
+                               s.curve.max_abs_slope()));
+      }
       if (s.curve.empty() && s.stiffness == 0)
         in_.fail(e, key, "a spring needs a 'curve' or a 'stiffness'");
       if (s.stiffness == 0) s.stiffness = s.curve.max_abs_slope();
@@ -599,6 +625,7 @@ class ModelReader {
           r["name"] ? in_.string(r["name"], key + ".name") : "rigid_body_" + std::to_string(i + 1);
       // output.crash_body: cg is the whole model's centre of mass; a body of that name could not
       // be chosen.
+      claim_column(body_columns_, b.name, r["name"] ? r["name"] : r, key + ".name", "body");
       if (b.name == "cg")
         in_.fail(r["name"], key + ".name",
                  "'cg' names the whole model's centre of mass (output.crash_body): give the body "
@@ -723,7 +750,6 @@ class ModelReader {
   void read_walls() {
     const YAML::Node ws = list("walls");
     if (!ws) return;
-    std::set<std::string> names;
     for (std::size_t i = 0; i < ws.size(); ++i) {
       const std::string key = "walls[" + std::to_string(i) + "]";
       const YAML::Node w = ws[i];
@@ -732,7 +758,7 @@ class ModelReader {
                       "surface", "size", "up", "solid"});
       Wall wl;
       wl.name = w["name"] ? in_.string(w["name"], key + ".name") : "wall" + std::to_string(i + 1);
-      if (!names.insert(wl.name).second) in_.fail(w["name"], key + ".name", "duplicate wall name");
+      claim_column(wall_columns_, wl.name, w["name"] ? w["name"] : w, key + ".name", "wall");
       wl.point = vec3(in_.require(w, key, "point"), key + ".point", u::kLength);
       wl.normal = direction(in_.require(w, key, "normal"), key + ".normal");
       if (w["velocity"]) wl.velocity = vec3(w["velocity"], key + ".velocity", u::kVelocity);
@@ -851,7 +877,6 @@ class ModelReader {
   void read_barriers() {
     const YAML::Node bs = list("barriers");
     if (!bs) return;
-    std::set<std::string> names;
     for (std::size_t i = 0; i < bs.size(); ++i) {
       const std::string key = "barriers[" + std::to_string(i) + "]";
       const YAML::Node b = bs[i];
@@ -862,8 +887,7 @@ class ModelReader {
       Barrier br;
       br.name =
           b["name"] ? in_.string(b["name"], key + ".name") : "barrier" + std::to_string(i + 1);
-      if (!names.insert(br.name).second)
-        in_.fail(b["name"], key + ".name", "duplicate barrier name");
+      claim_column(barrier_columns_, br.name, b["name"] ? b["name"] : b, key + ".name", "barrier");
       br.point = vec3(in_.require(b, key, "point"), key + ".point", u::kLength);
       br.normal = direction(in_.require(b, key, "normal"), key + ".normal");
       const YAML::Node up = in_.require(b, key, "up");
@@ -942,6 +966,17 @@ class ModelReader {
               in_.fail(f, bkey + ".friction", "must lie between 0 and 10");
           }
         }
+      }
+      // The backing is reported as the wall NAME_backing.
+      if (br.backing.on) {
+        const YAML::Node at = b["name"] ? b["name"] : b;
+        if (wall_columns_.count(history_name(br.name + "_backing")))
+          in_.fail(at, key + ".name",
+                   fmt::format("the backing of barrier '{0}' is reported as wall "
+                               "'{0}_backing', which is taken by a wall (or its history "
+                               "columns are): rename one of them",
+                               br.name));
+        claim_column(wall_columns_, br.name + "_backing", at, key + ".name", "wall");
       }
       br.source = source(b, key);
       model_.barriers.push_back(br);
@@ -1114,6 +1149,7 @@ class ModelReader {
     for (const auto& entry : p) {
       const std::string name = in_.string(entry.first, "parts");
       const std::string key = "parts." + name;
+      claim_column(part_columns_, name, entry.first, "parts", "part");
       const YAML::Node list = entry.second;
       if (!list.IsSequence() || list.size() == 0)
         in_.fail(list, key, "expected a non-empty list of element or member ids");
@@ -1299,6 +1335,22 @@ class ModelReader {
   Reader in_;
   YAML::Node root_;
   Model model_;
+  // History column name -> the name that took it, per kind (walls with the barriers' backings).
+  std::map<std::string, std::string> wall_columns_, barrier_columns_, body_columns_, part_columns_;
+
+  // A name that enters the history's columns: not empty, and not the same column as another of
+  // its kind ('a b' and 'a_b' both gave wall_a_b_force_kN, and plots took the first).
+  void claim_column(std::map<std::string, std::string>& taken, const std::string& name,
+                    const YAML::Node& at, const std::string& key, const std::string& kind) {
+    if (name.empty())
+      in_.fail(at, key, "expected a name (it names the " + kind + "'s history columns)");
+    const auto [it, added] = taken.emplace(history_name(name), name);
+    if (added) return;
+    if (it->second == name) in_.fail(at, key, "duplicate " + kind + " name");
+    in_.fail(at, key,
+             fmt::format("'{}' and '{}' give the same history columns ({}_{}_...): rename one",
+                         it->second, name, kind, it->first));
+  }
 };
 
 }  // namespace

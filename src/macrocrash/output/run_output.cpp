@@ -36,9 +36,7 @@ const char* const kEnergyColumns[] = {
     "friction_J", "barrier_J",  "added_mass_J",    "mass_scaling_J", "energy_balance_error"};
 
 std::string safe_name(const std::string& s) {
-  std::string out;
-  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return out;
+  return model::history_name(s);
 }
 
 }  // namespace
