@@ -127,4 +127,99 @@ assert abs(printed - c["stack_thicknesses_per_fold"]) < 1e-3, printed
 PY
 then ok "calibrate recovers the closed form's constants"; else fail "calibrate recovers the closed form's constants" "rc $rc: $(head -c 300 "$err")"; fi
 if grep -q "Just fitted and written by" "$WORK/cal.md"; then ok "report names the fit"; else fail "report names the fit" "$(grep -A2 Calibration "$WORK/cal.md" | head -5)"; fi
+# Bad cells are bad input: exit 2, one line naming the table, its line and the column (a cell
+# read by its prefix took "1.5x" as 1.5 and "2l.5" as 2; a NaN spoiled the pooled statistics).
+BADREF="$WORK/bad"
+for cell in '1.5x' 'nan' '-1.5'; do
+  rm -rf "$BADREF" && mkdir -p "$BADREF"
+  { echo "$header"; echo "b,fe,rectangle,50,50,,,,,,,,$cell,250,210,7850,250,,,,,,,,,100,20,,,,,,t,n"; } >"$BADREF/axial.csv"
+  run_in "$WORK" validate "$BADREF"
+  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$err")" -eq 1 ] && grep -q "bad/axial.csv:2: thickness_mm: " "$err"; then
+    ok "bad cell '$cell' named by table, line and column"
+  else
+    fail "bad cell '$cell' named by table, line and column" "rc $rc: $(cat "$err")"
+  fi
+done
+
+# Rows the SuperBeam runs cannot make do not end the validation (they aborted it: a striker
+# that compacts the tube went unstable on its stack; a member shorter than two folds was
+# refused): the section module's figures stand and the note says why. A BOM before the header
+# and a line break inside a quoted cell are read as one table of two rows.
+ODD="$WORK/odd"
+mkdir -p "$ODD"
+python3 - "$header" "$ODD/axial.csv" <<'PY'
+import sys
+cols = sys.argv[1].split(",")
+def row(**cells):
+    return ",".join(str(cells.get(c, "")) for c in cols)
+with open(sys.argv[2], "w", newline="") as f:
+    f.write("\ufeff" + sys.argv[1] + "\n")
+    f.write(row(id="compacts", kind="fe", shape="rectangle", width_mm=50, height_mm=50,
+                thickness_mm=1.5, length_mm=300, E_GPa=210, density_kg_m3=7850, yield_MPa=250,
+                velocity_m_s=15, mass_kg=500, mean_force_kN=30, stop_distance_mm=250,
+                source="t", notes='"two\nlines"') + "\n")
+    f.write(row(id="short", kind="fe", shape="rectangle", width_mm=80, height_mm=80,
+                thickness_mm=2.0, length_mm=60, E_GPa=70, density_kg_m3=2700, yield_MPa=130,
+                velocity_m_s=5, mass_kg=20, mean_force_kN=20, stop_distance_mm=40, source="t",
+                notes="n") + "\n")
+PY
+run_in "$WORK" validate "$ODD" --report out/odd.md
+if [ "$rc" -eq 0 ] && grep -q '| axial.csv | axial | 2 |' "$WORK/out/odd.md" &&
+  grep -q 'compacts: .*SuperBeam drop run not made: unstable' "$WORK/out/odd.md" &&
+  grep -q 'short: .*SuperBeam drop run not made: .*two fold lengths' "$WORK/out/odd.md" &&
+  grep -q '| compacts | fe | rectangle | stop_distance_mm' "$WORK/out/odd.md"; then
+  ok "unrunnable SuperBeam rows are noted, the rest reported"
+else
+  fail "unrunnable SuperBeam rows are noted, the rest reported" "rc $rc: $(head -c 300 "$err")"
+fi
+# The compacting striker's stop is the tube's useful stroke, not 700 mm of a 300 mm tube.
+if python3 - "$WORK/out/odd.md" <<'PY'
+import re, sys
+line = next(l for l in open(sys.argv[1]) if l.startswith("| compacts | fe | rectangle | stop_distance_mm"))
+predicted = float(line.split("|")[5])
+assert predicted <= 300, predicted
+PY
+then ok "a compacting striker stops within the tube"; else fail "a compacting striker stops within the tube" "$(grep 'compacts | fe' "$WORK/out/odd.md")"; fi
+
+# Bending rows: the loading's axis as the side it is parallel to, or the major or minor axis;
+# the section is turned, not its width and height swapped, so that the 60 x 40 tube turned
+# about its 40 mm side is the 40 x 60 tube about its 40 mm side, to every printed digit. The
+# steel has no rate term, so the moments at 20, 30 and 40 degrees turned at 5 rad/s are those
+# at 40 rad/s within 5 % (read at the tip, the one element's lateral inertia rang undamped
+# with the hinge at the root: -30 % to +37 %).
+BEND="$WORK/bend"
+mkdir -p "$BEND"
+python3 - "$BEND/bending.csv" <<'PY'
+import csv, sys
+h = ["id", "kind", "shape", "width_mm", "height_mm", "thickness_mm", "length_mm", "E_GPa",
+     "density_kg_m3", "yield_MPa", "loading", "peak_moment_kNm", "moment_at_20_deg_kNm",
+     "moment_at_30_deg_kNm", "moment_at_40_deg_kNm"]
+rows = [["turned", "60", "40", "about the axis parallel to the 40 mm side at 40 rad/s after a 4 ms ramp"],
+        ["swapped", "40", "60", "about the axis parallel to the 40 mm side at 40 rad/s after a 4 ms ramp"],
+        ["major", "60", "40", "about the major axis at 40 rad/s after a 4 ms ramp"],
+        ["slow", "60", "40", "about the minor axis at 5 rad/s after a 4 ms ramp"],
+        ["fast", "60", "40", "about the minor axis at 40 rad/s after a 4 ms ramp"]]
+with open(sys.argv[1], "w", newline="") as f:
+    w = csv.writer(f)
+    w.writerow(h)
+    for id_, wd, ht, load in rows:
+        w.writerow([id_, "fe", "rectangle", wd, ht, "1.5", "400", "210", "7850", "250", load,
+                    "1", "1", "1", "1"])
+PY
+run_in "$WORK" validate "$BEND" --report out/bend.md
+if [ "$rc" -eq 0 ] && python3 - "$WORK/out/bend.md" <<'PY'
+import sys
+m = {}
+for l in open(sys.argv[1]):
+    c = [x.strip() for x in l.split("|")]
+    if len(c) > 6 and c[2] == "fe" and c[3] == "rectangle":
+        m[(c[1], c[4])] = float(c[5])
+for q in ("peak_moment_kNm", "moment_at_20_deg_kNm", "moment_at_30_deg_kNm", "moment_at_40_deg_kNm"):
+    assert m[("turned", q)] == m[("swapped", q)] == m[("major", q)], q
+for q in ("moment_at_20_deg_kNm", "moment_at_30_deg_kNm", "moment_at_40_deg_kNm"):
+    slow, fast = m[("slow", q)], m[("fast", q)]
+    assert abs(slow - fast) <= 0.05 * fast, (q, slow, fast)
+assert m[("turned", "peak_moment_kNm")] > 1.2 * m[("fast", "peak_moment_kNm")]
+PY
+then ok "bending axis and rate"; else fail "bending axis and rate" "rc $rc: $(head -c 300 "$err")"; fi
 finish

@@ -114,6 +114,9 @@ void add_validate_command(CLI::App& app, int& exit_code) {
         }
       }
       exit_code = 0;
+    } catch (const validation::DataError& e) {
+      std::cerr << e.what() << "\n";  // names its file, line and column
+      exit_code = 2;
     } catch (const std::exception& e) {
       std::cerr << "macrocrash validate: " << e.what() << "\n";
       exit_code = 2;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,45 +12,98 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "macrocrash/core/input_error.hpp"
+#include "macrocrash/model/beam_section.hpp"
 #include "macrocrash/section/analysis.hpp"
+#include "macrocrash/solver/simulation.hpp"
 #include "macrocrash/validation/superbeam_runs.hpp"
 
 namespace macrocrash::validation {
 
+namespace {
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+}  // namespace
+
+double parse_number(const std::string& text, const std::string& column) {
+  // The whole cell, not a prefix: "1.5x" read as 1.5 and "2l.5" as 2 before.
+  const std::string t = trimmed(text);
+  double v = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v))
+    throw DataError(fmt::format("{}: '{}' is not a finite number", column, text));
+  return v;
+}
+
 std::optional<double> csv_number(const CsvRow& row, const std::string& key) {
   const auto it = row.find(key);
-  if (it == row.end() || it->second.empty()) return std::nullopt;
-  return std::stod(it->second);
+  if (it == row.end() || trimmed(it->second).empty()) return std::nullopt;
+  return parse_number(it->second, key);
+}
+
+int csv_line(const CsvRow& row) {
+  const auto it = row.find(kLineKey);
+  return it == row.end() ? 0 : std::stoi(it->second);
 }
 
 namespace {
 
-std::vector<std::string> split_csv_line(const std::string& line) {
+// The cells of one record; a quoted cell may hold commas, doubled quotes and line breaks, so a
+// record can span several lines of the file (`lines` counts them).
+std::vector<std::string> read_record(std::istream& in, int& lines) {
   std::vector<std::string> out;
-  std::string cur;
+  std::string cur, line;
   bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
+  lines = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted) {
+        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+          cur += '"';
+          ++i;
+        } else if (c == '"') {
+          quoted = false;
+        } else {
+          cur += c;
+        }
       } else if (c == '"') {
-        quoted = false;
+        quoted = true;
+      } else if (c == ',') {
+        out.push_back(cur);
+        cur.clear();
       } else {
         cur += c;
       }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur += c;
     }
+    if (!quoted) break;
+    cur += '\n';  // the line break inside the quoted cell
   }
   out.push_back(cur);
   return out;
+}
+
+// A table's header, its first record without a UTF-8 byte order mark (a BOM made `id` read as
+// "\xEF\xBB\xBFid" and lost the whole table).
+std::vector<std::string> read_header(std::istream& in, int& lines) {
+  if (in.peek() == 0xEF) {
+    char bom[3];
+    in.read(bom, 3);
+    if (!(bom[0] == '\xEF' && bom[1] == '\xBB' && bom[2] == '\xBF')) {
+      in.clear();
+      in.seekg(0);
+    }
+  }
+  std::vector<std::string> header = read_record(in, lines);
+  for (auto& h : header) h = trimmed(h);
+  return header;
 }
 
 // Energy under a reference curve (crush_mm, force_kN) up to `d`, trapezoid rule; J.
@@ -57,6 +111,7 @@ std::optional<double> curve_energy(const std::vector<std::pair<double, double>>&
   if (c.size() < 2 || c.back().first < d * (1 - 0.01)) return std::nullopt;  // 1 %: sampling
   double e = 0;
   for (std::size_t i = 1; i < c.size() && c[i - 1].first < d; ++i) {
+    if (!(c[i].first > c[i - 1].first)) continue;  // a repeated sample
     const double x1 = std::min(c[i].first, d);
     const double f1 = c[i - 1].second + (c[i].second - c[i - 1].second) * (x1 - c[i - 1].first) /
                                             (c[i].first - c[i - 1].first);
@@ -74,36 +129,78 @@ const Comparison* RowResult::find(const std::string& q) const {
 }
 
 std::vector<CsvRow> read_csv(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open " + path);
-  std::string line;
-  std::getline(in, line);
-  const auto header = split_csv_line(line);
+  int lines = 0;
+  const auto header = read_header(in, lines);
+  int line = lines;
   std::vector<CsvRow> rows;
-  while (std::getline(in, line)) {
-    if (line.find_first_not_of(" \r\t") == std::string::npos) continue;
-    const auto cells = split_csv_line(line);
+  while (in.peek() != std::char_traits<char>::eof()) {
+    const auto cells = read_record(in, lines);
+    const int first_line = line + 1;
+    line += lines;
+    if (cells.size() == 1 && trimmed(cells[0]).empty()) continue;  // a blank line
     CsvRow row;
     for (std::size_t i = 0; i < header.size(); ++i)
       row[header[i]] = i < cells.size() ? cells[i] : "";
+    row[kLineKey] = std::to_string(first_line);
     rows.push_back(std::move(row));
   }
   return rows;
 }
 
+namespace {
+
+// Bounds of the section file's reader (section/section_reader.cpp): beyond them a value is a
+// unit mistake, not a specimen.
+constexpr double kMaxDimension = 10000;  // mm
+constexpr double kMaxThickness = 100;    // mm
+constexpr double kThinnestWall = 1e-3;   // mm
+constexpr double kMaxStressMPa = 5000;
+constexpr double kMaxModulusGPa = 1000;
+constexpr double kMaxDensity = 25000;  // kg/m^3
+
+double in_range(const std::string& key, double value, double lo, double hi, bool lo_open = true) {
+  if (lo_open ? !(value > lo) : !(value >= lo))
+    throw DataError(
+        fmt::format("{}: {} must be {} {}", key, value, lo_open ? "above" : "at least", lo));
+  if (!(value <= hi)) throw DataError(fmt::format("{}: {} is beyond {}", key, value, hi));
+  return value;
+}
+
+std::optional<double> positive(const CsvRow& row, const std::string& key, double hi) {
+  const auto v = csv_number(row, key);
+  if (v) in_range(key, *v, 0, hi);
+  return v;
+}
+
+int whole(const CsvRow& row, const std::string& key, int lo, int hi) {
+  const auto v = csv_number(row, key);
+  if (!v) throw OutOfScope("missing " + key);
+  if (*v != std::floor(*v) || *v < lo || *v > hi)
+    throw DataError(fmt::format("{}: {} is not a whole number from {} to {}", key, *v, lo, hi));
+  return int(*v);
+}
+
+}  // namespace
+
 RowInput row_input(const CsvRow& row) {
   RowInput in;
   section::SectionSpec& spec = in.spec;
-  const std::string shape = row.at("shape");
-  const auto t = csv_number(row, "thickness_mm");
+  const auto shape_cell = row.find("shape");
+  const std::string shape = shape_cell == row.end() ? "" : trimmed(shape_cell->second);
   auto need = [&](const char* k) {
-    auto v = csv_number(row, k);
-    if (!v) throw std::runtime_error(std::string("missing ") + k);
+    const auto v = positive(row, k, kMaxDimension);
+    if (!v) throw OutOfScope(std::string("missing ") + k);
     return *v;
   };
-  if (!t) throw std::runtime_error("no thickness");
+  const auto t = positive(row, "thickness_mm", kMaxThickness);
+  if (!t) throw OutOfScope("no thickness");
+  if (*t < kThinnestWall)
+    throw DataError(
+        fmt::format("thickness_mm: {} is implausibly thin (below {} mm)", *t, kThinnestWall));
   spec.thickness = *t;
-  spec.name = row.at("id");
+  spec.name = row.count("id") ? row.at("id") : "";
   if (shape == "rectangle") {
     spec.shape = section::Shape::rectangle;
     spec.width = need("width_mm");
@@ -111,10 +208,12 @@ RowInput row_input(const CsvRow& row) {
   } else if (shape == "circle") {
     spec.shape = section::Shape::circle;
     spec.diameter = need("diameter_mm");
+    if (spec.thickness >= spec.diameter / 2)
+      throw DataError("thickness_mm: must be smaller than the radius (diameter_mm / 2)");
   } else if (shape == "polygon") {
     spec.shape = section::Shape::polygon;
     spec.side = need("side_mm");
-    spec.sides = int(need("sides"));
+    spec.sides = whole(row, "sides", 3, 64);
   } else if (shape == "hat" || shape == "double_hat") {
     spec.shape = shape == "hat" ? section::Shape::hat : section::Shape::double_hat;
     spec.width = need("width_mm");
@@ -125,59 +224,120 @@ RowInput row_input(const CsvRow& row) {
     spec.shape = section::Shape::multicell;
     spec.width = need("width_mm");
     spec.height = need("height_mm");
-    spec.cells_x = int(need("cells_x"));
-    spec.cells_y = int(need("cells_y"));
+    spec.cells_x = whole(row, "cells_x", 1, 20);
+    spec.cells_y = whole(row, "cells_y", 1, 20);
   } else {
-    throw std::runtime_error("shape '" + shape + "' not in scope");
+    throw OutOfScope("shape '" + shape + "' not in scope");
   }
+  if (spec.shape != section::Shape::circle && spec.shape != section::Shape::polygon &&
+      2 * spec.thickness > std::min(spec.width, spec.height))
+    throw DataError("thickness_mm: more than half the section's smaller extent");
   material::Material& mat = in.material;
-  mat.E = csv_number(row, "E_GPa").value_or(210.0);
-  mat.density = csv_number(row, "density_kg_m3").value_or(7850.0) * 1e-9;
-  const auto yield = csv_number(row, "yield_MPa");
-  const auto flow = csv_number(row, "flow_stress_MPa");
-  in.strength_known = yield || flow;
-  // Without a strength the fold geometry (fold length, lobes) is still a prediction: it does
-  // not depend on the flow stress. A nominal yield makes the analysis run; forces are not
-  // compared.
-  mat.yield = (yield ? *yield : flow ? *flow : 250.0) * 1e-3;
-  if (auto u = csv_number(row, "ultimate_MPa")) mat.ultimate = *u * 1e-3;
-  if (auto n = csv_number(row, "hardening_exponent")) mat.hardening_exponent = *n;
-  if (flow) mat.flow_stress = *flow * 1e-3;
-  if (auto it = row.find("curve"); it != row.end() && !it->second.empty()) {
+  const auto E = positive(row, "E_GPa", kMaxModulusGPa);
+  const auto density = positive(row, "density_kg_m3", kMaxDensity);
+  // Steel's, where the row does not say: the fold geometry and forces do not depend on them;
+  // the SuperBeam runs' elastic waves and the striker's deceleration do, a little.
+  in.assumed_elastic = !E || !density;
+  mat.E = E.value_or(210.0);
+  mat.density = density.value_or(7850.0) * 1e-9;
+  const auto yield = positive(row, "yield_MPa", kMaxStressMPa);
+  const auto flow = positive(row, "flow_stress_MPa", kMaxStressMPa);
+  const auto ultimate = positive(row, "ultimate_MPa", kMaxStressMPa);
+  const auto n = csv_number(row, "hardening_exponent");
+  if (n && !(*n > 0 && *n < 1))
+    throw DataError(fmt::format("hardening_exponent: {} must lie between 0 and 1", *n));
+  if (yield && ultimate && *ultimate < *yield)
+    throw DataError(fmt::format("ultimate_MPa: {} is below yield_MPa ({})", *ultimate, *yield));
+  if (auto it = row.find("curve"); it != row.end() && !trimmed(it->second).empty()) {
     std::stringstream ss(it->second);
     std::string item;
     while (std::getline(ss, item, ';')) {
       const auto at = item.find('@');
-      mat.curve.emplace_back(std::stod(item.substr(at + 1)), std::stod(item.substr(0, at)) * 1e-3);
+      if (at == std::string::npos)
+        throw DataError(fmt::format("curve: '{}' is not stress@plastic_strain", item));
+      const double stress = parse_number(item.substr(0, at), "curve (stress)");
+      const double strain = parse_number(item.substr(at + 1), "curve (plastic strain)");
+      in_range("curve (stress)", stress, 0, kMaxStressMPa);
+      in_range("curve (plastic strain)", strain, 0, 10, false);
+      if (!mat.curve.empty() && !(strain > mat.curve.back().first))
+        throw DataError("curve: plastic strains must increase");
+      mat.curve.emplace_back(strain, stress * 1e-3);
     }
   }
-  if (auto D = csv_number(row, "cs_D_per_s"); D && csv_number(row, "cs_q"))
-    mat.strain_rate = material::CowperSymonds{*D * 1e-3, *csv_number(row, "cs_q")};
+  // The strength: a yield or flow stress, or a curve (which starts at the yield), or the
+  // Hollomon law of ultimate strength and exponent, whose 0.2 % proof stress is the yield
+  // (sigma = K eps^n, K from the ultimate at necking: material.cpp). An ultimate alone leaves
+  // the yield, and with it the flow stress, unknown.
+  std::optional<double> yield_MPa = yield;
+  if (!yield_MPa && !flow && !mat.curve.empty()) yield_MPa = mat.curve.front().second * 1e3;
+  if (!yield_MPa && !flow && ultimate && n) {
+    yield_MPa = *ultimate * std::exp(*n) / std::pow(*n, *n) * std::pow(0.002, *n);
+    in.assumed_yield = true;
+  }
+  in.strength_known = yield_MPa || flow;
+  // Without a strength the fold geometry (fold length, lobes) is still a prediction: it does
+  // not depend on the flow stress. A nominal yield makes the analysis run; forces are not
+  // compared.
+  mat.yield = (yield_MPa ? *yield_MPa : flow ? *flow : 250.0) * 1e-3;
+  if (ultimate) mat.ultimate = *ultimate * 1e-3;
+  if (n) mat.hardening_exponent = *n;
+  if (flow) mat.flow_stress = *flow * 1e-3;
+  const auto D = positive(row, "cs_D_per_s", 1e12);
+  const auto q = positive(row, "cs_q", 100);
+  if (D.has_value() != q.has_value())
+    throw DataError(D ? "cs_q: needed with cs_D_per_s" : "cs_D_per_s: needed with cs_q");
+  if (q && *q < 0.1) throw DataError(fmt::format("cs_q: {} is implausibly small (below 0.1)", *q));
+  if (D) mat.strain_rate = material::CowperSymonds{*D * 1e-3, *q};
   return in;
 }
 
 section::AnalysisOptions row_options(const CsvRow& row) {
   section::AnalysisOptions opt;
-  opt.crush = csv_number(row, "crush_mm");
-  opt.velocity = csv_number(row, "velocity_m_s");
-  opt.mass = csv_number(row, "mass_kg");
-  opt.length = csv_number(row, "length_mm");
+  opt.crush = positive(row, "crush_mm", kMaxDimension);
+  opt.velocity = positive(row, "velocity_m_s", 10000);
+  opt.mass = positive(row, "mass_kg", 1e9);
+  opt.length = positive(row, "length_mm", 100 * kMaxDimension);
+  if (opt.mass && !opt.velocity) throw DataError("velocity_m_s: needed with mass_kg");
+  for (const char* output : {"mean_force_kN", "peak_force_kN", "fold_length_mm", "lobes",
+                             "energy_kJ", "stop_distance_mm"})
+    positive(row, output, 1e9);
   return opt;
 }
 
-std::vector<std::pair<double, double>> read_force_crush_curve(const std::string& path) {
+std::vector<std::pair<double, double>> read_curve(const std::string& path, const std::string& x,
+                                                  const std::string& y) {
+  const auto header = read_csv_header(path);
+  for (const auto& column : {x, y})
+    if (std::find(header.begin(), header.end(), column) == header.end())
+      throw DataError(
+          fmt::format("{}:1: {}: no such column (a curve has {}, {})", path, column, x, y));
   std::vector<std::pair<double, double>> c;
-  for (const auto& p : read_csv(path))
-    c.emplace_back(std::stod(p.at("crush_mm")), std::stod(p.at("force_kN")));
+  for (const auto& p : read_csv(path)) {
+    try {
+      const auto px = csv_number(p, x), py = csv_number(p, y);
+      if (!px || !py) throw DataError(fmt::format("{}: no value", !px ? x : y));
+      // Repeated abscissae are kept (FE exports often hold them); a curve that goes back is
+      // no function of its abscissa.
+      if (!c.empty() && *px < c.back().first)
+        throw DataError(fmt::format("{}: {} is below the row before ({})", x, *px, c.back().first));
+      c.emplace_back(*px, *py);
+    } catch (const DataError& e) {
+      throw DataError(fmt::format("{}:{}: {}", path, csv_line(p), e.what()));
+    }
+  }
+  if (c.size() < 2) throw DataError(fmt::format("{}: a curve needs at least two points", path));
   return c;
 }
 
+std::vector<std::pair<double, double>> read_force_crush_curve(const std::string& path) {
+  return read_curve(path, "crush_mm", "force_kN");
+}
+
 std::vector<std::string> read_csv_header(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open " + path);
-  std::string line;
-  std::getline(in, line);
-  return split_csv_line(line);
+  int lines = 0;
+  return read_header(in, lines);
 }
 
 namespace {
@@ -230,10 +390,26 @@ RowResult row_header(const CsvRow& row, const std::string& family, RowInput& inp
   rr.family = family;
   try {
     input = row_input(row);
-  } catch (const std::exception& e) {
+  } catch (const OutOfScope& e) {
     rr.skipped = e.what();
   }
   return rr;
+}
+
+// Runs a SuperBeam model; what stopped it (a member the model refuses, a run gone unstable),
+// or nothing when it ran.
+template <class Run>
+std::optional<std::string> run_failure(Run&& run) {
+  try {
+    run();
+  } catch (const InputError& e) {
+    return (e.key.empty() ? "" : e.key + ": ") + e.message;
+  } catch (const solver::UnstableRun& e) {
+    return "unstable: " + e.message;
+  } catch (const section::GeometryError& e) {
+    return e.message;
+  }
+  return std::nullopt;
 }
 
 RowResult axial_row(const CsvRow& row, const std::string& dir, const std::string& family,
@@ -246,6 +422,8 @@ RowResult axial_row(const CsvRow& row, const std::string& dir, const std::string
   const bool strength_known = input.strength_known;
   rr.note = strength_known ? material::flow_stress_origin(mat)
                            : "strength not given: geometry only (fold length, lobes)";
+  if (input.assumed_yield) rr.note += "; yield: the Hollomon law's 0.2 % proof stress";
+  if (input.assumed_elastic) rr.note += "; E or density not given: steel's";
   section::AnalysisOptions opt = row_options(row);
   opt.folding = constants;
   section::SectionResult res;
@@ -262,21 +440,40 @@ RowResult axial_row(const CsvRow& row, const std::string& dir, const std::string
     add("mean_force_kN", res.mean_force, csv_number(row, "mean_force_kN"), 0.10);
     add("peak_force_kN", res.peak_force, csv_number(row, "peak_force_kN"), 0.0);
     if (res.crush) add("energy_kJ", res.crush->energy * 1e-3, csv_number(row, "energy_kJ"), 0.12);
-    if (res.stop_distance)
-      add("stop_distance_mm", *res.stop_distance, csv_number(row, "stop_distance_mm"), 0.10);
+    if (res.stop_distance) {
+      // A striker the member cannot stop within its useful stroke compacts it: the prediction
+      // is then that stroke, not a stop beyond the member's end (833 mm for a 250 mm tube).
+      double stop = *res.stop_distance;
+      if (res.stroke_check && res.stroke_check->bottoms_out &&
+          csv_number(row, "stop_distance_mm")) {
+        stop = std::min(stop, res.stroke_check->useful_stroke);
+        rr.note += fmt::format(
+            "; compacts: the striker is not stopped within the useful stroke "
+            "({:.0f} mm)",
+            res.stroke_check->useful_stroke);
+      }
+      add("stop_distance_mm", stop, csv_number(row, "stop_distance_mm"), 0.10);
+    }
   }
   add("fold_length_mm", res.fold_length, csv_number(row, "fold_length_mm"), 0.15);
   if (res.crush) add("lobes", res.crush->lobes, csv_number(row, "lobes"), 0.10);
   const auto stop_reference = csv_number(row, "stop_distance_mm");
-  if (strength_known && opt.mass && opt.velocity && stop_reference) {
+  const auto mean_reference = csv_number(row, "mean_force_kN");
+  if (strength_known && opt.mass && opt.velocity && (stop_reference || mean_reference)) {
     // The drop again as a SuperBeam run, compared as the reference measures it: the largest
-    // travel of the striker, and the energy it lost over that travel.
+    // travel of the striker, and the energy it lost over that travel. Without the specimen's
+    // length, a member long enough for the section module's own stop (never the reference's).
     rr.drop_test = true;
-    const double length = opt.length.value_or(2 * *stop_reference + 4 * res.fold_length);
-    const DropRun run = superbeam_drop(spec, mat, *opt.mass, *opt.velocity, length, constants);
-    add("stop_distance_superbeam_mm", run.max_travel_mm, stop_reference, 0.10);
-    add("mean_force_superbeam_kN", run.absorbed_J / run.max_travel_mm,
-        csv_number(row, "mean_force_kN"), 0.10);
+    const double length =
+        opt.length.value_or(2 * res.stop_distance.value_or(0) + 4 * res.fold_length);
+    // A striker that compacts the member and goes unstable on the stack, or a member too
+    // short for one fold: the section module's figures stand, this one is not made.
+    const auto failed = run_failure([&] {
+      const DropRun run = superbeam_drop(spec, mat, *opt.mass, *opt.velocity, length, constants);
+      add("stop_distance_superbeam_mm", run.max_travel_mm, stop_reference, 0.10);
+      add("mean_force_superbeam_kN", run.absorbed_J / run.max_travel_mm, mean_reference, 0.10);
+    });
+    if (failed) rr.note += "; SuperBeam drop run not made: " + *failed;
   } else if (strength_known && opt.mass && opt.velocity && res.stroke_check) {
     rr.compaction_predicted = res.stroke_check->bottoms_out;
   }
@@ -304,6 +501,12 @@ RowResult axial_row(const CsvRow& row, const std::string& dir, const std::string
     rr.flow_stress_MPa = res.flow_stress * 1e3;
     rr.implied_flow_stress_MPa = rr.flow_stress_MPa * c->reference / c->predicted;
   }
+  if (rr.comparisons.empty() && !rr.compaction_predicted)
+    rr.skipped = strength_known ? "nothing to compare: none of its reference outputs is one the "
+                                  "program predicts from the row's data (energy_kJ and lobes "
+                                  "need crush_mm, stop_distance_mm a mass and velocity)"
+                                : "nothing to compare: without a strength only fold_length_mm "
+                                  "and lobes (with crush_mm) are predicted";
   return rr;
 }
 
@@ -362,14 +565,47 @@ RowResult bending_row(const CsvRow& row, const std::string& dir, const std::stri
         !length ? "no length_mm" : "loading not understood (no tip rotation rate in rad/s)";
     return rr;
   }
+  if (!input.strength_known) {
+    rr.skipped =
+        "strength not given (yield_MPa, flow_stress_MPa, curve or ultimate_MPa with "
+        "hardening_exponent): no moment to compare";
+    return rr;
+  }
   const double ramp = number_before(loading, "ms", "ramp").value_or(0.0);
-  // The cantilever bends about the section's y axis, i.e. the one parallel to its width: a
-  // loading about the side of the height's length turns the section.
-  section::SectionSpec spec = input.spec;
-  if (const auto side = number_before(loading, "mm side");
-      side && std::abs(*side - spec.height) < 1e-9 && std::abs(*side - spec.width) > 1e-9)
-    std::swap(spec.width, spec.height);
+  // The cantilever bends about the axis parallel to the section's width unless the loading
+  // names the height's side or the axis of the other second moment; the section is then
+  // turned, not its width and height swapped (which would make a hat of other proportions).
+  const section::SectionSpec& spec = input.spec;
+  bool about_height = false;
+  const std::optional<double> side = number_before(loading, "mm side")
+                                         ? number_before(loading, "mm side")
+                                         : number_before(loading, "-mm side");
+  auto mentions = [&](const char* words) { return loading.find(words) != std::string::npos; };
+  const bool major = mentions("major axis") || mentions("strong axis");
+  const bool minor = mentions("minor axis") || mentions("weak axis");
+  if (side) {
+    const bool is_width = std::abs(*side - spec.width) < 1e-6;
+    const bool is_height = std::abs(*side - spec.height) < 1e-6;
+    if (!is_width && !is_height) {
+      rr.skipped = fmt::format(
+          "loading names the axis parallel to a {:g} mm side, which is neither width_mm nor "
+          "height_mm",
+          *side);
+      return rr;
+    }
+    about_height = is_height && !is_width;
+  } else if (major || minor) {
+    const model::BeamSection b = model::thin_walled_section(spec);
+    // Iy: about the axis parallel to the width (the height across it).
+    about_height = major ? b.Iz > b.Iy : b.Iz < b.Iy;
+  } else if (mentions("axis")) {
+    rr.skipped =
+        "loading names an axis that is not understood (the axis parallel to the N mm "
+        "side, or the major or minor axis)";
+    return rr;
+  }
   rr.note = material::flow_stress_origin(input.material);
+  if (input.assumed_yield) rr.note += "; yield: the Hollomon law's 0.2 % proof stress";
   // Far enough for every angle the row reports, and the end of the reference curve.
   double final_deg = 0;
   std::vector<std::pair<double, std::string>> at_angles, energy_to;  // degrees, column
@@ -383,15 +619,19 @@ RowResult bending_row(const CsvRow& row, const std::string& dir, const std::stri
   for (const auto& a : energy_to) final_deg = std::max(final_deg, a.first);
   const std::string curve_path = dir + "/curves/" + rr.id + ".csv";
   if (std::filesystem::exists(curve_path)) {
-    for (const auto& p : read_csv(curve_path))
-      rr.reference_curve.emplace_back(std::stod(p.at("rotation_deg")),
-                                      std::stod(p.at("moment_kNm")));
+    rr.reference_curve = read_curve(curve_path, "rotation_deg", "moment_kNm");
     if (!rr.reference_curve.empty())
       final_deg = std::max(final_deg, rr.reference_curve.back().first);
   }
   if (final_deg <= 0) final_deg = 40;  // a peak alone: deep collapse begins well before 40 deg
-  const CantileverRun run = superbeam_cantilever(spec, input.material, *length, *rate * 1e-3, ramp,
-                                                 final_deg * kPi / 180, constants);
+  CantileverRun run;
+  if (const auto failed = run_failure([&] {
+        run = superbeam_cantilever(spec, input.material, *length, *rate * 1e-3, ramp,
+                                   final_deg * kPi / 180, constants, about_height);
+      })) {
+    rr.skipped = "SuperBeam cantilever not run: " + *failed;
+    return rr;
+  }
   std::vector<std::pair<double, double>> curve;  // degrees, kN*m
   for (const auto& [deg, M] : run.moment_rotation) curve.emplace_back(deg, M * 1e-3);
   double peak = 0, peak_at = 0;
@@ -486,7 +726,37 @@ std::vector<std::filesystem::path> validation_tables(const std::string& dir) {
   return tables;
 }
 
+void for_each_row(const std::filesystem::path& path, const std::function<void(const CsvRow&)>& f) {
+  for (const auto& row : read_csv(path.string())) {
+    try {
+      f(row);
+    } catch (const DataError& e) {
+      const std::string what = e.what();
+      // A curve file's error already names its own file.
+      if (what.rfind(path.parent_path().string(), 0) == 0) throw;
+      throw DataError(fmt::format("{}:{}: {}", path.string(), csv_line(row), what));
+    }
+  }
+}
+
+void check_row_ids(const std::string& dir) {
+  // The leave-one-out constants and the curves are found by id: one row per id in the folder.
+  std::map<std::string, std::string> seen;  // id -> file:line
+  for (const auto& path : validation_tables(dir)) {
+    if (table_schema(read_csv_header(path.string())).empty()) continue;
+    for_each_row(path, [&](const CsvRow& row) {
+      const auto it = row.find("id");
+      const std::string id = it == row.end() ? "" : trimmed(it->second);
+      if (id.empty()) throw DataError("id: empty (every row needs its own)");
+      const std::string where = fmt::format("{}:{}", path.string(), csv_line(row));
+      if (const auto [at, added] = seen.emplace(id, where); !added)
+        throw DataError(fmt::format("id: '{}' is also the id of {}", id, at->second));
+    });
+  }
+}
+
 Summary validate_directory(const std::string& dir, const ConstantsForRow& constants) {
+  check_row_ids(dir);
   auto constants_of = [&](const CsvRow& row) {
     const auto it = row.find("id");
     return constants && it != row.end() ? constants(it->second)
@@ -500,13 +770,13 @@ Summary validate_directory(const std::string& dir, const ConstantsForRow& consta
     file.schema = table_schema(read_csv_header(path.string()), &file.problem);
     const std::string family = path.stem().string();
     if (!file.schema.empty())
-      for (const auto& row : read_csv(path.string())) {
+      for_each_row(path, [&](const CsvRow& row) {
         ++file.rows;
         if (file.schema == "bending")
           s.bending.push_back(bending_row(row, dir, family, constants_of(row)));
         else
           s.rows.push_back(axial_row(row, dir, family, constants_of(row)));
-      }
+      });
     s.files.push_back(file);
   }
   for (const auto& rr : s.rows) {

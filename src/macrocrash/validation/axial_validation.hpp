@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,23 @@
 namespace macrocrash::validation {
 
 using CsvRow = std::map<std::string, std::string>;
+// The key under which read_csv keeps a row's line in its file (the first, for a record whose
+// quoted cell spans lines): no column of a table is named so.
+inline const std::string kLineKey = "#line";
+int csv_line(const CsvRow& row);  // 0 for a row not read from a file
+
+// A cell or file of the references that cannot be read as its schema says (a number that is not
+// one, a negative thickness, a curve without its columns): bad input, `validate` exits 2 with
+// its file, line and column. A row out of the program's scope (a shape it has no section for,
+// a missing dimension) is not one: it is reported as skipped, with the reason.
+struct DataError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// A number in a cell, the whole cell: throws DataError naming `column` otherwise.
+double parse_number(const std::string& text, const std::string& column);
+// A curve file's (x, y) columns, in order of x (which may repeat, never decrease).
+std::vector<std::pair<double, double>> read_curve(const std::string& path, const std::string& x,
+                                                  const std::string& y);
 std::vector<CsvRow> read_csv(const std::string& path);  // throws std::runtime_error
 std::vector<std::string> read_csv_header(const std::string& path);
 // A reference force-crush curve, curves/<id>.csv: (crush_mm, force_kN) pairs.
@@ -36,7 +54,9 @@ std::optional<double> csv_number(const CsvRow& row, const std::string& key);
 struct RowInput {
   section::SectionSpec spec;
   material::Material material;
-  bool strength_known = false;  // without a strength only the fold geometry is compared
+  bool strength_known = false;   // without a strength only the fold geometry is compared
+  bool assumed_yield = false;    // the yield is the Hollomon law's 0.2 % proof stress
+  bool assumed_elastic = false;  // E or density not given: steel's (210 GPa, 7850 kg/m^3)
 };
 RowInput row_input(const CsvRow& row);
 // The analysis a row asks for: its crush distance, velocity, striking mass and length.
@@ -142,6 +162,17 @@ using ConstantsForRow = std::function<section::FoldingConstants(const std::strin
 // that distance before the curve's end (docs/derivations.md §3.1). nullopt when there is none.
 std::optional<double> mean_later_peak(const std::vector<std::pair<double, double>>& curve,
                                       double fold_length);
+
+// Calls f(row) for each row of the table at `path`; a DataError comes out with the row's file
+// and line before its message.
+void for_each_row(const std::filesystem::path& path, const std::function<void(const CsvRow&)>& f);
+// Every row of the folder's tables has an id of its own (DataError otherwise).
+void check_row_ids(const std::string& directory);
+// A row out of the program's scope (a shape it has no section for, a missing dimension):
+// reported as skipped, with this reason.
+struct OutOfScope : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // The tables (*.csv) at the top of `directory`, in name order; throws std::runtime_error when
 // the folder does not exist or holds none.

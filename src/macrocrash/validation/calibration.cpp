@@ -70,15 +70,16 @@ section::SectionResult analysed(const CalibrationRow& r, const section::FoldingC
 }  // namespace
 
 std::vector<CalibrationRow> calibration_rows(const std::string& directory) {
+  check_row_ids(directory);
   std::vector<CalibrationRow> out;
   for (const auto& path : validation_tables(directory)) {
     if (table_schema(read_csv_header(path.string())) != "axial") continue;
-    for (const auto& row : read_csv(path.string())) {
+    for_each_row(path, [&](const CsvRow& row) {
       RowInput input;
       try {
         input = row_input(row);
-      } catch (const std::exception&) {
-        continue;  // out of scope; the validation report says why
+      } catch (const OutOfScope&) {
+        return;  // the validation report says why
       }
       CalibrationRow r;
       r.id = row.at("id");
@@ -96,7 +97,7 @@ std::vector<CalibrationRow> calibration_rows(const std::string& directory) {
       try {
         res = section::analyse(r.spec, r.material, r.options);
       } catch (const section::GeometryError&) {
-        continue;
+        return;
       }
       if (input.strength_known && full.crush && std::filesystem::exists(curve_path)) {
         const auto c = read_force_crush_curve(curve_path);
@@ -105,7 +106,7 @@ std::vector<CalibrationRow> calibration_rows(const std::string& directory) {
         r.later_peak_kN = mean_later_peak(c, res.fold_length);
       }
       if (r.mean_force_kN || r.lobes || r.later_peak_kN) out.push_back(std::move(r));
-    }
+    });
   }
   return out;
 }

@@ -27,7 +27,7 @@ constexpr long kBalanceEvery = 20;
 // Node 1 at the origin, node 2 at x = length, one SuperBeam between them.
 model::Model one_superbeam(const section::SectionSpec& spec, const material::Material& mat,
                            double length, const char* file,
-                           const section::FoldingConstants& folding) {
+                           const section::FoldingConstants& folding, bool turned = false) {
   model::Model m;
   m.file = file;
   m.folding = folding;
@@ -44,7 +44,7 @@ model::Model one_superbeam(const section::SectionSpec& spec, const material::Mat
   e.type = model::ElementType::superbeam;
   e.nodes = {1, 2};
   e.section = 0;
-  e.orientation = {0, 0, 1};
+  e.orientation = turned ? model::Vec3{0, 1, 0} : model::Vec3{0, 0, 1};
   m.elements.push_back(e);
   model::Fixed root;
   root.nodes = {1};
@@ -100,8 +100,8 @@ DropRun superbeam_drop(const section::SectionSpec& spec, const material::Materia
 
 CantileverRun superbeam_cantilever(const section::SectionSpec& spec, const material::Material& mat,
                                    double length, double rate, double ramp, double final_rotation,
-                                   const section::FoldingConstants& folding) {
-  model::Model m = one_superbeam(spec, mat, length, "cantilever", folding);
+                                   const section::FoldingConstants& folding, bool about_height) {
+  model::Model m = one_superbeam(spec, mat, length, "cantilever", folding, about_height);
   model::Fixed tip;
   tip.nodes = {2};
   tip.dofs = {false, true, false, true, false, true};
@@ -132,9 +132,17 @@ CantileverRun superbeam_cantilever(const section::SectionSpec& spec, const mater
     if (sim.steps() % kBalanceEvery == 0)
       out.worst_balance = std::max(out.worst_balance, sim.energies().balance_error);
     const double turned = sim.rotation(tip_index).y();
-    // My at the tip end; its sign follows the element's axes, the loading is one-way.
-    out.moment_rotation.emplace_back(turned * 180 / std::numbers::pi,
-                                     std::abs(g.state[0].forces[6]));
+    // The moment about global y (My, or Mz for the turned section) at the end whose hinge
+    // folds: in pure bending the moment is the same all along, and the one element's two end
+    // moments differ only by the lateral inertia of its lumped masses, which with the hinge at
+    // the root rings undamped at the tip (0.26-0.43-0.19 kN m at 25-30-40 degrees turned at
+    // 5 rad/s, against a root moment falling smoothly from 0.34 to 0.29). Its sign follows the
+    // element's axes; the loading is one-way.
+    const auto& st = g.state[0];
+    const int end = st.hinge_rotation[0] > st.hinge_rotation[1] ? 0 : 1;
+    out.moment_rotation.emplace_back(
+        turned * 180 / std::numbers::pi,
+        std::abs(st.forces[std::size_t(4 + 2 * end + (about_height ? 1 : 0))]));
     if (turned >= final_rotation) break;
     sim.advance();
   }

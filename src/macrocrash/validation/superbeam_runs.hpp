@@ -39,10 +39,13 @@ struct CantileverRun {
 // One SuperBeam of `length` mm along x, root fixed; its tip rotated about the local y axis (the
 // section's width along y, orientation [0, 0, 1]) at `rate` rad/ms after a smooth ramp of
 // `ramp` ms, free to move axially and across in the bending plane (x, z), its other rotations
-// and y held. Runs until the tip has turned by `final_rotation` rad.
+// and y held. Runs until the tip has turned by `final_rotation` rad. With `about_height` the
+// section is turned a quarter about the member (orientation [0, 1, 0], its height along y),
+// so that the tip turns about the axis parallel to its height.
 CantileverRun superbeam_cantilever(
     const section::SectionSpec& spec, const material::Material& mat, double length, double rate,
     double ramp, double final_rotation,
-    const section::FoldingConstants& folding = section::calibrated_folding_constants());
+    const section::FoldingConstants& folding = section::calibrated_folding_constants(),
+    bool about_height = false);
 
 }  // namespace macrocrash::validation
