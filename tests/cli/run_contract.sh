@@ -531,4 +531,37 @@ PY
 )
   if [ "$verdict" = ok ]; then ok moving-wall-meets-a-mass; else fail moving-wall-meets-a-mass "$verdict"; fi
 fi
+
+# 9. -o reused: a run with fewer states than the one before removes the earlier run's
+# state_NNNN.vtu that its states.pvd does not list, and no other file of states/; a run refused
+# at its input leaves the folder as it was.
+cat >"$WORK/reuse.yaml" <<'YAML'
+nodes: {1: [0, 0, 0]}
+elements: [{type: mass, node: 1, mass: 1 kg}]
+initial_velocity: [{nodes: [1], velocity: [1 m/s, 0, 0]}]
+control: {end_time: 10 ms, max_dt: 0.1 ms}
+output: {state_interval: 1 ms}
+YAML
+run reuse-long run "$WORK/reuse.yaml" -o out-reuse --quiet
+sed -i 's/end_time: 10 ms/end_time: 3 ms/' "$WORK/reuse.yaml"
+echo mine >"$WORK/out-reuse/states/notes.txt"
+echo mine >"$WORK/out-reuse/states/state_final.vtu"
+run reuse-short run "$WORK/reuse.yaml" -o out-reuse --quiet
+states_now=$(cd "$WORK/out-reuse/states" && ls | tr '\n' ' ')
+want="notes.txt state_0000.vtu state_0001.vtu state_0002.vtu state_0003.vtu state_final.vtu "
+listed=$(grep -o 'file="[^"]*"' "$WORK/out-reuse/states.pvd" | wc -l)
+if [ "$rc" -eq 0 ] && [ "$states_now" = "$want" ] && [ "$listed" -eq 4 ]; then
+  ok reused-output-dir-keeps-only-its-states
+else
+  fail reused-output-dir-keeps-only-its-states "rc $rc, states/: $states_now; $listed in states.pvd"
+fi
+before=$(cd "$WORK/out-reuse" && find . -type f -exec md5sum {} + | sort)
+echo "nodes: [" >"$WORK/reuse-bad.yaml"
+run reuse-bad run "$WORK/reuse-bad.yaml" -o out-reuse --quiet
+after=$(cd "$WORK/out-reuse" && find . -type f -exec md5sum {} + | sort)
+if [ "$rc" -eq 2 ] && [ "$before" = "$after" ]; then
+  ok refused-run-leaves-the-output-dir
+else
+  fail refused-run-leaves-the-output-dir "rc $rc; files changed: $(diff <(echo "$before") <(echo "$after") | head -3 | tr '\n' ' ')"
+fi
 finish

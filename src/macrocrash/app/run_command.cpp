@@ -215,6 +215,8 @@ int run(const RunArgs& a) {
     std::cerr << "macrocrash run: " << e.what() << "\n";
     return 1;
   }
+  // Last: an earlier run's states go only once this run's outputs are all written.
+  states.remove_stale();
   if (shown_progress) std::cerr << "\r" << std::string(80, ' ') << "\r";
   if (code != 0) {  // unstable (3) or interrupted (130, 143)
     std::cerr << a.file << ": " << info.message << "\n";

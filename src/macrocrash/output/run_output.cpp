@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iterator>
 #include <numbers>
+#include <set>
 
 #include "macrocrash/core/cfc_filter.hpp"
 #include "macrocrash/elements/joint_core.hpp"
@@ -29,6 +30,11 @@ void append_number(std::string& s, double x) {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 nlohmann::json vec_json(const solver::Vec3& v) {
   return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
+
+// A contact time, or null for a wall or barrier never touched (the solver's -1 is no time).
+nlohmann::json contact_time(double ms) {
+  return ms >= 0 ? nlohmann::json(ms) : nlohmann::json(nullptr);
 }
 
 const char* const kEnergyColumns[] = {
@@ -349,8 +355,12 @@ bool holds_non_finite(const std::string& text) {
 
 }  // namespace
 
+std::string StateWriter::state_file(std::size_t index) {
+  return fmt::format("state_{:04d}.vtu", index);
+}
+
 void StateWriter::write(const solver::Simulation& sim) {
-  const std::string name = fmt::format("states/state_{:04d}.vtu", times_.size());
+  const std::string name = "states/" + state_file(times_.size());
   const std::string text = vtu(sim);
   // A state that is no longer finite (the last one of a run gone unstable) is not written: the
   // states already written are the run's.
@@ -362,12 +372,26 @@ void StateWriter::write(const solver::Simulation& sim) {
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
       "byte_order=\"LittleEndian\">\n<Collection>\n";
   for (std::size_t i = 0; i < times_.size(); ++i)
-    pvd += fmt::format(
-        "<DataSet timestep=\"{:.10g}\" group=\"\" part=\"0\" "
-        "file=\"states/state_{:04d}.vtu\"/>\n",
-        times_[i], i);
+    pvd += fmt::format("<DataSet timestep=\"{:.10g}\" group=\"\" part=\"0\" file=\"states/{}\"/>\n",
+                       times_[i], state_file(i));
   pvd += "</Collection>\n</VTKFile>\n";
   write_file_atomically(dir_ + "/states.pvd", pvd);
+}
+
+void StateWriter::remove_stale() const {
+  std::set<std::string> written;
+  for (std::size_t i = 0; i < times_.size(); ++i) written.insert(state_file(i));
+  std::error_code ec;
+  std::vector<std::filesystem::path> stale;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_ + "/states", ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::string digits = name.size() > 10 ? name.substr(6, name.size() - 10) : "";
+    const bool ours = name.starts_with("state_") && name.ends_with(".vtu") && !digits.empty() &&
+                      std::all_of(digits.begin(), digits.end(),
+                                  [](unsigned char c) { return std::isdigit(c) != 0; });
+    if (ours && !written.count(name)) stale.push_back(entry.path());
+  }
+  for (const auto& path : stale) std::filesystem::remove(path, ec);  // a leftover is harmless
 }
 
 namespace {
@@ -524,8 +548,8 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
                      {"peak_force_cfc60_kN", peak_cfc60},
                      {"mean_force_kN", duration > 0 ? w.impulse / duration : 0.0},
                      {"impulse_N_s", w.impulse},
-                     {"contact_start_ms", w.first_contact},
-                     {"contact_end_ms", w.last_contact}};
+                     {"contact_start_ms", contact_time(w.first_contact)},
+                     {"contact_end_ms", contact_time(w.last_contact)}};
     if (spec.width > 0) {
       walls[w.name]["size_mm"] = {spec.width, spec.height};
       walls[w.name]["up"] = vec_json(spec.up);
@@ -548,8 +572,8 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
                         {"max_crush_mm", r.max_crush},
                         {"unbooked_ploughing_J", r.unpaid},
                         {"impulse_N_s", r.impulse},
-                        {"contact_start_ms", r.first_contact},
-                        {"contact_end_ms", r.last_contact}};
+                        {"contact_start_ms", contact_time(r.first_contact)},
+                        {"contact_end_ms", contact_time(r.last_contact)}};
   }
   j["barriers"] = barriers;
   json skins = json::object();

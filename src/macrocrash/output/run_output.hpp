@@ -81,8 +81,13 @@ class StateWriter {
   explicit StateWriter(std::string dir) : dir_(std::move(dir)) {}
   void write(const solver::Simulation& sim);
   int count() const { return int(times_.size()); }
+  // Removes DIR/states/state_<digits>.vtu files that this run did not write (an earlier run's
+  // into the same DIR, which states.pvd no longer lists); other files are left alone. Call it
+  // once the run's outputs are all written.
+  void remove_stale() const;
 
  private:
+  static std::string state_file(std::size_t index);  // in DIR/states
   std::string dir_;
   std::vector<double> times_;
 };
