@@ -7,6 +7,7 @@ add_executable(macrocrash_tests
   core/test_rotation.cpp
   core/test_svg_plot.cpp
   core/test_report.cpp
+  core/test_history_file.cpp
   section/test_superfolding.cpp
   section/test_geometry.cpp
   section/test_beam_torsion.cpp

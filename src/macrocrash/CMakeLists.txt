@@ -26,6 +26,7 @@ add_library(macrocrash_lib
   solver/contact.cpp
   solver/barrier.cpp
   solver/body_contact.cpp
+  output/history_file.cpp
   output/run_output.cpp
   output/crash_pulse.cpp
   output/report.cpp

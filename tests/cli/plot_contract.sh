@@ -3,7 +3,8 @@
 # of columns is their vector magnitude; checked on a run whose history is known by hand (a mass
 # on a node moving at (3, 4, 0) m/s for 10 ms: its displacement magnitude is 5 mm per ms, so
 # the plotted points lie on y = 5 x). A missing column or history is one line naming the file
-# and the column, exit 2, and no SVG.
+# and the column, exit 2, and no SVG; so are labels that are not one per folder. (Damaged
+# histories: report_contract.sh, which checks plot and report together.)
 # usage: plot_contract.sh MACROCRASH_BINARY
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -49,4 +50,29 @@ fi
 "$1" plot "$WORK/none" --x time_ms --y node1_ux_mm -o "$WORK/bad.svg" 2>"$WORK/err"
 rc=$?
 if [ $rc -eq 2 ] && [ ! -e "$WORK/bad.svg" ]; then ok missing_history; else fail missing_history "rc $rc"; fi
+
+# The command line: labels one per folder (in either spelling, before or after -o), no empty
+# column name in a list; a history of the header only names that history, not the plot.
+BIN=$(abspath "$1")
+R="$WORK/run"
+expect_refused labels_too_many "command line" "--labels: 3 labels for 2 results folders" none \
+  plot "$R" "$R" --x time_ms --y node1_ux_mm -o p.svg --labels a b c
+expect_refused labels_too_few "command line" "--labels: 1 label for 2 results folders" none \
+  plot "$R" "$R" --x time_ms --y node1_ux_mm --labels a -o p.svg
+expect_refused labels_take_no_option "command line" "--labels: no label after it" none \
+  plot "$R" "$R" --x time_ms --y node1_ux_mm --labels -o p.svg
+expect_refused labels_took_the_folders "command line" "--labels: 4 labels for 0 results folders" none \
+  plot --labels a b "$R" "$R" --x time_ms --y node1_ux_mm -o p.svg
+expect_refused empty_column_name "command line" "--y: 'node1_ux_mm,' is not a column" none \
+  plot "$R" --x time_ms --y node1_ux_mm, -o p.svg
+if "$1" plot "$R" "$R" --x time_ms --y node1_ux_mm --labels a b -o "$WORK/ab.svg" 2>"$WORK/err" &&
+  grep -q ">a<" "$WORK/ab.svg" && grep -q ">b<" "$WORK/ab.svg"; then
+  ok labels_before_output
+else
+  fail labels_before_output "$(snippet "$WORK/err")"
+fi
+mkdir "$WORK/header-only"
+head -1 "$R/history.csv" >"$WORK/header-only/history.csv"
+expect_refused header_only "$WORK/header-only/history.csv" "no rows" none \
+  plot "$WORK/header-only" --x time_ms --y node1_ux_mm -o p.svg
 finish

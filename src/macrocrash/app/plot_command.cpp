@@ -12,25 +12,30 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "macrocrash/output/atomic_file.hpp"
+#include "macrocrash/output/history_file.hpp"
 #include "macrocrash/output/svg_plot.hpp"
-#include "macrocrash/validation/axial_validation.hpp"
 
 namespace macrocrash::app {
 namespace {
 
 struct PlotArgs {
   std::vector<std::string> dirs, labels;
+  bool labels_given = false;  // even with no label after it
   std::string x, y, output, title, x_label, y_label;
 };
 
-std::vector<std::string> split(const std::string& s) {
+// The columns of a comma list; an empty name (a stray comma) is refused, not dropped, so that
+// "--y kinetic_J," is not read as a magnitude of one column.
+std::optional<std::vector<std::string>> columns_of(const std::string& list) {
   std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  if (!list.empty() && list.back() == ',') out.emplace_back();
+  if (out.empty() || std::find(out.begin(), out.end(), "") != out.end()) return std::nullopt;
   return out;
 }
 
@@ -40,48 +45,66 @@ int plot(const PlotArgs& a) {
   p.title = a.title;
   p.x_label = a.x_label.empty() ? a.x : a.x_label;
   p.y_label = a.y_label.empty() ? a.y : a.y_label;
-  const auto xs = split(a.x), ys = split(a.y);
-  if (xs.empty() || ys.empty()) {
-    std::cerr << "command line: --x and --y each need a column\n";
+  const auto xs = columns_of(a.x), ys = columns_of(a.y);
+  if (!xs || !ys) {
+    std::cerr << "command line: " << (xs ? "--y" : "--x") << ": '" << (xs ? a.y : a.x)
+              << "' is not a column or a comma list of columns (an empty name in it)\n";
+    return 2;
+  }
+  // CLI11 gives "--labels" with no value after it as one empty label.
+  if (a.labels_given && std::all_of(a.labels.begin(), a.labels.end(),
+                                    [](const std::string& l) { return l.empty(); })) {
+    std::cerr << "command line: --labels: no label after it (one per results folder)\n";
+    return 2;
+  }
+  if (a.labels_given && a.labels.size() != a.dirs.size()) {
+    std::cerr << "command line: --labels: " << a.labels.size() << " label"
+              << (a.labels.size() == 1 ? "" : "s") << " for " << a.dirs.size() << " results folder"
+              << (a.dirs.size() == 1 ? "" : "s")
+              << (a.dirs.empty() ? " (--labels took every name after it: put it after the "
+                                   "folders, or give the labels as one comma list)"
+                                 : "")
+              << "\n";
+    return 2;
+  }
+  if (a.dirs.empty()) {
+    std::cerr << "command line: RESULTS: no results folder\n";
     return 2;
   }
   for (std::size_t k = 0; k < a.dirs.size(); ++k) {
-    const std::string file = a.dirs[k] + "/history.csv";
-    if (!std::filesystem::is_regular_file(file)) {
+    const std::string file = (std::filesystem::path(a.dirs[k]) / "history.csv").string();
+    if (!std::filesystem::exists(file)) {
       std::cerr << file << ": no history (run the model with -o " << a.dirs[k] << ")\n";
       return 2;
     }
-    const auto header = validation::read_csv_header(file);
-    for (const auto* cols : {&xs, &ys})
+    output::HistoryTable history;
+    try {
+      history = output::read_history_file(file);
+    } catch (const output::HistoryFileError& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    }
+    for (const auto* cols : {&*xs, &*ys})
       for (const auto& c : *cols)
-        if (std::find(header.begin(), header.end(), c) == header.end()) {
+        if (!history.has(c)) {
           std::cerr << file << ":1: " << c << ": no such column\n";
           return 2;
         }
-    output::PlotSeries s;
-    s.name = k < a.labels.size() ? a.labels[k] : a.dirs[k];
-    s.colour = colours[k % 5];
-    auto magnitude = [](const validation::CsvRow& row, const std::vector<std::string>& cols) {
-      double sum = 0;
-      for (const auto& c : cols) {
-        const double v = std::stod(row.at(c));
-        sum += v * v;
-      }
-      return cols.size() == 1 ? std::stod(row.at(cols[0])) : std::sqrt(sum);
-    };
-    // A row cut short or a value that is no number (a history truncated by a full disk) is
-    // bad input, named by its line, not an abort.
-    std::size_t line = 1;
-    for (const auto& row : validation::read_csv(file)) {
-      ++line;
-      try {
-        s.points.emplace_back(magnitude(row, xs), magnitude(row, ys));
-      } catch (const std::exception&) {
-        std::cerr << file << ":" << line << ": " << a.x << " / " << a.y
-                  << ": the row is short or holds a value that is not a number\n";
-        return 2;
-      }
+    if (history.rows() == 0) {
+      std::cerr << file << ": no rows (the header only): nothing to plot\n";
+      return 2;
     }
+    output::PlotSeries s;
+    s.name = a.labels_given ? a.labels[k] : a.dirs[k];
+    s.colour = colours[k % 5];
+    auto magnitude = [&](const std::vector<std::string>& cols, std::size_t row) {
+      if (cols.size() == 1) return history.at(cols[0])[row];  // keeps its sign
+      double sum = 0;
+      for (const auto& c : cols) sum += history.at(c)[row] * history.at(c)[row];
+      return std::sqrt(sum);
+    };
+    for (std::size_t row = 0; row < history.rows(); ++row)
+      s.points.emplace_back(magnitude(*xs, row), magnitude(*ys, row));
     p.series.push_back(std::move(s));
   }
   try {
@@ -99,17 +122,26 @@ int plot(const PlotArgs& a) {
 void add_plot_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PlotArgs>();
   CLI::App* cmd = app.add_subcommand("plot", "Line plot (SVG) of history columns of runs");
-  cmd->add_option("RESULTS", args->dirs, "results folders (each with its history.csv)")->required();
+  // Not required here: when --labels took the folders, plot() says so (CLI11 would only say
+  // "RESULTS is required").
+  cmd->add_option("RESULTS", args->dirs, "results folders (each with its history.csv)");
   cmd->add_option("--x", args->x, "x column, or a comma list for their vector magnitude")
       ->required();
   cmd->add_option("--y", args->y, "y column, or a comma list for their vector magnitude")
       ->required();
   cmd->add_option("-o,--output", args->output, "the SVG file to write")->required();
-  cmd->add_option("--labels", args->labels, "one legend label per results folder")->delimiter(',');
+  // Zero values allowed: with one required, CLI11 takes the next argument whatever it is, and
+  // "--labels -o p.svg" lost -o (plot() refuses the empty list).
+  cmd->add_option("--labels", args->labels, "one legend label per results folder")
+      ->delimiter(',')
+      ->expected(0, CLI::detail::expected_max_vector_size);
   cmd->add_option("--title", args->title, "plot title");
   cmd->add_option("--x-label", args->x_label, "x axis label (default: the column)");
   cmd->add_option("--y-label", args->y_label, "y axis label (default: the column)");
-  cmd->callback([args, &exit_code] { exit_code = plot(*args); });
+  cmd->callback([args, cmd, &exit_code] {
+    args->labels_given = cmd->count("--labels") > 0;
+    exit_code = plot(*args);
+  });
 }
 
 }  // namespace macrocrash::app

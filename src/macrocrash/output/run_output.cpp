@@ -14,6 +14,7 @@
 #include "macrocrash/core/cfc_filter.hpp"
 #include "macrocrash/elements/joint_core.hpp"
 #include "macrocrash/output/atomic_file.hpp"
+#include "macrocrash/output/history_file.hpp"
 
 namespace macrocrash::output {
 namespace {
@@ -40,12 +41,6 @@ nlohmann::json contact_time(double ms) {
 const char* const kEnergyColumns[] = {
     "kinetic_J",  "internal_J", "external_work_J", "wall_J",         "damping_J",
     "friction_J", "barrier_J",  "added_mass_J",    "mass_scaling_J", "energy_balance_error"};
-
-std::string safe_name(const std::string& s) {
-  std::string out;
-  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return out;
-}
 
 }  // namespace
 
@@ -100,17 +95,18 @@ HistoryRecorder::HistoryRecorder(const model::Model& m, const solver::Simulation
       header_.push_back("element" + std::to_string(id) + "_" + name);
   }
   for (const auto& w : sim.walls()) {
-    header_.push_back("wall_" + safe_name(w.name) + "_force_kN");
-    wall_names_.push_back(safe_name(w.name));
+    header_.push_back("wall_" + history_column_name(w.name) + "_force_kN");
+    wall_names_.push_back(history_column_name(w.name));
   }
   for (const auto& b : sim.barriers())
-    header_.push_back("barrier_" + safe_name(b.record().name) + "_force_kN");
+    header_.push_back("barrier_" + history_column_name(b.record().name) + "_force_kN");
   parts_ = part_refs(m, sim);
-  for (const auto& p : parts_) header_.push_back("part_" + safe_name(p.name) + "_energy_J");
+  for (const auto& p : parts_)
+    header_.push_back("part_" + history_column_name(p.name) + "_energy_J");
   for (std::size_t k = 0; k < sim.rigid_body_count(); ++k)
     for (const char* q : {"ux_mm", "uy_mm", "uz_mm", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s",
                           "rx_deg", "ry_deg", "rz_deg"})
-      header_.push_back("body_" + safe_name(m.rigid_bodies[k].name) + "_" + q);
+      header_.push_back("body_" + history_column_name(m.rigid_bodies[k].name) + "_" + q);
   bodies_.assign(sim.rigid_body_count(), {});
 }
 
