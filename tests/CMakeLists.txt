@@ -69,6 +69,10 @@ add_test(NAME example_t_joint_weak
           ${PROJECT_SOURCE_DIR}/examples)
 add_test(NAME cli_plot_contract
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_contract.sh $<TARGET_FILE:macrocrash>)
+# Damaged results folders refused alike by report and plot, and what the report shows of a
+# short run (no browser needed).
+add_test(NAME cli_report_contract
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_contract.sh $<TARGET_FILE:macrocrash>)
 add_test(NAME example_front_module
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_front_module.sh $<TARGET_FILE:macrocrash>
           ${PROJECT_SOURCE_DIR}/examples)

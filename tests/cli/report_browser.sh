@@ -63,7 +63,7 @@ mkdir "$WORK/broken"
 echo '{"title": ' >"$WORK/broken/summary.json"
 echo 'time_ms' >"$WORK/broken/history.csv"
 run_in "$WORK" report broken
-why=$(stderr_problem broken "summary.json: not valid JSON" none)
+why=$(stderr_problem broken/summary.json "not valid JSON" none)
 if [ "$rc" -eq 2 ] && [ -z "$why" ] && [ ! -e "$WORK/broken/report.html" ]; then
   ok broken_summary
 else

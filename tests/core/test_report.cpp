@@ -77,12 +77,21 @@ TEST(Report, RefusesABrokenState) {
 
 TEST(Report, ReadsTheStateListOfThePvd) {
   const auto states = parse_pvd(
-      "<Collection>\n<DataSet timestep=\"0\" group=\"\" part=\"0\" "
-      "file=\"states/state_0000.vtu\"/>\n"
-      "<DataSet timestep=\"5.25\" group=\"\" part=\"0\" file=\"states/state_0001.vtu\"/>\n");
+      "<VTKFile type=\"Collection\">\n<Collection>\n<DataSet timestep=\"0\" group=\"\" "
+      "part=\"0\" file=\"states/state_0000.vtu\"/>\n"
+      "<DataSet timestep=\"5.25\" group=\"\" part=\"0\" file=\"states/state_0001.vtu\"/>\n"
+      "</Collection>\n</VTKFile>\n");
   ASSERT_EQ(states.size(), 2u);
   EXPECT_EQ(states[1].time_ms, 5.25);
   EXPECT_EQ(states[1].file, "states/state_0001.vtu");
+  // A collection of no states is one; text that is no collection is not "no states".
+  EXPECT_TRUE(
+      parse_pvd("<VTKFile type=\"Collection\"><Collection>\n</Collection></VTKFile>").empty());
+  EXPECT_THROW(parse_pvd("garbage\n"), std::runtime_error);
+  EXPECT_THROW(parse_pvd(""), std::runtime_error);
+  EXPECT_THROW(parse_pvd("<VTKFile type=\"Collection\">\n<Collection>\n<DataSet timestep=\"0\" "
+                         "file=\"states/state_0000.vtu\"/>\n"),  // cut short
+               std::runtime_error);
 }
 
 TEST(Report, FramesAreTheStatesNearestToEveryTenMilliseconds) {
@@ -98,6 +107,27 @@ TEST(Report, FramesAreTheStatesNearestToEveryTenMilliseconds) {
   // Sparse states: a state nearest to two targets is drawn once.
   EXPECT_EQ(frames_every({0, 40}, 10), (std::vector<std::size_t>{0, 1}));
   EXPECT_TRUE(frames_every({}, 10).empty());
+}
+
+TEST(Report, FramesEndWithTheLastStateAndShortRunsGetAShorterInterval) {
+  // A run interrupted at 4 ms with states every ms: at 10 ms only t = 0 would show; the last
+  // state is always drawn, and the interval for 4 ms is 1 ms (three intervals at least).
+  const std::vector<double> early{0, 1, 2, 3, 4};
+  EXPECT_EQ(frames_every(early, 10), (std::vector<std::size_t>{0, 4}));
+  EXPECT_EQ(frame_interval(4), 1);
+  EXPECT_EQ(frames_every(early, frame_interval(4)), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  // 63 ms with states every 5 ms: 0, 10, ..., 60 and the last state at 63 (70 is more than
+  // half an interval past it).
+  std::vector<double> t;
+  for (int k = 0; k <= 12; ++k) t.push_back(5.0 * k);
+  t.push_back(63);
+  EXPECT_EQ(frames_every(t, 10), (std::vector<std::size_t>{0, 2, 4, 6, 8, 10, 12, 13}));
+  EXPECT_EQ(frame_interval(67), 10);
+  EXPECT_EQ(frame_interval(30), 10);
+  EXPECT_EQ(frame_interval(25), 5);
+  EXPECT_EQ(frame_interval(8), 2);
+  EXPECT_DOUBLE_EQ(frame_interval(0.5), 0.1);
+  EXPECT_EQ(frame_interval(0), 10);  // a single state at t = 0
 }
 
 TEST(Report, StackedAreasAreRunningSums) {
@@ -145,6 +175,93 @@ TEST(Report, TitlesAreEscapedAndTheFolderIsChecked) {
   EXPECT_EQ(html.find("data-plot=\"part_energy\""), std::string::npos);
   EXPECT_NE(html.find("libjs-three"), std::string::npos);  // no three.js given: says so
   std::filesystem::remove_all(dir);
+}
+
+// A results folder with the given summary and history (and no states), removed at the end.
+class ReportFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("macrocrash-test-report-folder." + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+  }
+  // The ReportInputError's message, or "" when the report is written.
+  std::string error() {
+    try {
+      report_html(dir_.string(), {});
+    } catch (const ReportInputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ReportFolder, DamagedFilesAreNamedWithTheirLine) {
+  write("summary.json", R"({"status": "completed"})");
+  const std::string history = (dir_ / "history.csv").string();
+  write("history.csv", "time_ms,kinetic_J\n0,10\n0.5\n");
+  EXPECT_EQ(error(),
+            history +
+                ":3: 1 values for the header's 2 columns (a row cut short or run together: "
+                "a damaged file)");
+  write("history.csv", "time_ms,kinetic_J\n0,10\n0.5,abc\n");
+  EXPECT_EQ(error(), history + ":3: kinetic_J: 'abc' is not a number");
+  write("history.csv", "time_ms,kinetic_J\n0,inf\n");
+  EXPECT_TRUE(error().starts_with(history + ":2: kinetic_J: 'inf' is not"));
+  write("history.csv", "kinetic_J\n10\n");
+  EXPECT_EQ(error(), history + ":1: time_ms: no such column");
+  write("history.csv", "time_ms,kinetic_J\n0,10\n");
+  EXPECT_EQ(error(), "");  // no states.pvd: a report without states
+  write("states.pvd", "garbage\n");
+  EXPECT_TRUE(error().starts_with((dir_ / "states.pvd").string() + ": not a ParaView collection"));
+  std::filesystem::remove(dir_ / "states.pvd");
+  std::filesystem::remove(dir_ / "summary.json");
+  std::filesystem::create_directory(dir_ / "summary.json");
+  EXPECT_EQ(error(), (dir_ / "summary.json").string() + ": a directory, not a file");
+  const std::string file = (dir_ / "history.csv").string();
+  try {
+    report_html(file, {});
+    ADD_FAILURE() << "a file was taken for a results folder";
+  } catch (const ReportInputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file + ": not a folder (give the results folder of macrocrash run)");
+  }
+}
+
+TEST_F(ReportFolder, TablesAndLegendsUseTheRunsNames) {
+  // A wall never touched (null, or -1 from older runs), output elements 4, 10 and 12, and a
+  // wall and a part whose names are not column names.
+  write("summary.json", R"({"status": "completed",
+      "walls": {"w<&>": {"peak_force_kN": 0, "contact_start_ms": null, "contact_end_ms": null},
+                "old": {"peak_force_kN": 0, "contact_start_ms": -1, "contact_end_ms": -1}},
+      "parts": {"B-pillar 2": {"energy_J": 5}},
+      "elements": {"10": {"crush_mm": 1}, "12": {"crush_mm": 2}, "4": {"crush_mm": 3}}})");
+  write("history.csv",
+        "time_ms,kinetic_J,wall_w____force_kN,wall_old_force_kN,part_B_pillar_2_energy_J\n"
+        "0,10,0,0,0\n1,5,3,0,5\n");
+  const std::string html = report_html(dir_.string(), {});
+  EXPECT_NE(html.find("<tr><td>w&lt;&amp;&gt;</td><td>0</td><td>—</td><td>—</td><td>—</td><td>—"
+                      "</td><td>—</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><td>old</td><td>0</td><td>—</td><td>—</td><td>—</td><td>—</td><td>—"
+                      "</td></tr>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("-1</td>"), std::string::npos);
+  const auto at4 = html.find("<tr><td>4</td>"), at10 = html.find("<tr><td>10</td>"),
+             at12 = html.find("<tr><td>12</td>");
+  ASSERT_NE(at4, std::string::npos);
+  EXPECT_LT(at4, at10);
+  EXPECT_LT(at10, at12);
+  EXPECT_NE(html.find(">wall w&lt;&amp;&gt;<"), std::string::npos);  // the force plot's legend
+  EXPECT_NE(html.find(">B-pillar 2<"), std::string::npos);           // the part energy's
+  EXPECT_EQ(html.find("w____"), std::string::npos);
+  EXPECT_EQ(html.find("B_pillar_2<"), std::string::npos);
 }
 
 // A results folder of one state (kVtu) and a short history, with the given summary: the

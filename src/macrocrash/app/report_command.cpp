@@ -1,6 +1,7 @@
 // `macrocrash report RESULTS_DIR [-o report.html]`: writes the crash report of a results folder
 // of `macrocrash run` (default RESULTS_DIR/report.html), atomically. A folder that is not a
-// results folder is one line `RESULTS_DIR: ...`, exit 2, and nothing written. The 3-D view
+// results folder is one line `RESULTS_DIR: ...` (or `RESULTS_DIR/FILE[:LINE]: ...` naming the
+// damaged file), exit 2, and nothing written. The 3-D view
 // inlines Debian's three.js (libjs-three); without it the report is still written, without
 // that view, and one line on stderr says so.
 #include "macrocrash/app/report_command.hpp"
@@ -47,7 +48,7 @@ int report(const ReportArgs& a) {
   try {
     html = output::report_html(a.dir, options);
   } catch (const output::ReportInputError& e) {
-    std::cerr << a.dir << ": " << e.what() << "\n";
+    std::cerr << e.what() << "\n";
     return 2;
   }
   const std::filesystem::path parent = std::filesystem::path(out).parent_path();

@@ -19,22 +19,26 @@
 #include <sstream>
 
 #include "macrocrash/core/json_text.hpp"
+#include "macrocrash/output/history_file.hpp"
 #include "macrocrash/output/svg_plot.hpp"
-#include "macrocrash/validation/axial_validation.hpp"
 
 namespace macrocrash::output {
 namespace {
 
 using nlohmann::json;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kFrameInterval = 10;  // ms, as the seed's Fig. 20
+constexpr double kFrameInterval = 10;  // ms, as the seed's Fig. 20, for runs long enough
 
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
+// The text of a file of the results folder, or nothing when there is none; a file that is
+// there but cannot be read (a directory of its name, no permission) is bad input.
 std::optional<std::string> read_text(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  if (std::filesystem::is_directory(path))
+    throw ReportInputError(path.string() + ": a directory, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
+  if (!in) throw ReportInputError(path.string() + ": cannot read it");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -84,31 +88,40 @@ std::vector<double> data_array(const std::string& text, std::size_t from, const 
 
 // --- history --------------------------------------------------------------------------------
 
-struct History {
-  std::vector<std::string> header;
-  std::map<std::string, std::vector<double>> columns;
-  bool has(const std::string& c) const { return columns.count(c) > 0; }
-  const std::vector<double>& at(const std::string& c) const { return columns.at(c); }
-};
-
-History read_history(const std::string& path) {
-  History h;
-  h.header = validation::read_csv_header(path);
-  for (const auto& row : validation::read_csv(path))
-    for (const auto& c : h.header) {
-      const auto cell = row.find(c);
-      const char* text = cell == row.end() ? "" : cell->second.c_str();
-      char* end = nullptr;
-      const double v = std::strtod(text, &end);
-      h.columns[c].push_back(end == text ? kNaN : v);  // an empty or broken cell is no data
-    }
-  for (const auto& c : h.header) h.columns[c];  // a header without rows still has its columns
-  if (!h.has("time_ms")) throw ReportInputError("history.csv:1: time_ms: no such column");
+HistoryTable read_history(const std::string& path) {
+  HistoryTable h;
+  try {
+    h = read_history_file(path);
+  } catch (const HistoryFileError& e) {
+    throw ReportInputError(e.what());
+  }
+  if (!h.has("time_ms")) throw ReportInputError(path + ":1: time_ms: no such column");
   return h;
 }
 
 bool all_zero(const std::vector<double>& v) {
-  return std::all_of(v.begin(), v.end(), [](double x) { return !std::isfinite(x) || x == 0; });
+  return std::all_of(v.begin(), v.end(), [](double x) { return x == 0; });
+}
+
+// Per history column name (history_column_name), the name summary.json's `group` gives the
+// wall, barrier, part or body, for legends and titles; names that come out alike are left out
+// (their columns cannot tell them apart) and keep their column name.
+std::map<std::string, std::string> real_names(const json& summary, const char* group) {
+  std::map<std::string, std::string> out;
+  std::map<std::string, int> uses;
+  if (summary.contains(group) && summary[group].is_object())
+    for (const auto& [name, entry] : summary[group].items()) {
+      const std::string column = history_column_name(name);
+      out[column] = name;
+      ++uses[column];
+    }
+  std::erase_if(out, [&](const auto& entry) { return uses[entry.first] > 1; });
+  return out;
+}
+
+std::string real_name(const std::map<std::string, std::string>& names, const std::string& column) {
+  const auto found = names.find(column);
+  return found == names.end() ? column : found->second;
 }
 
 // --- formatting -----------------------------------------------------------------------------
@@ -141,7 +154,22 @@ std::string cell(const json& v) {
 struct Column {
   const char* key;
   const char* label;
+  // Results folders written before `null` stood for "never" have -1 there (a wall never
+  // touched).
+  bool negative_is_none = false;
 };
+
+// Keys that are whole numbers (element ids) in their numeric order, before any other key in
+// its text order: "4" before "10".
+bool key_before(const std::string& a, const std::string& b) {
+  auto whole = [](const std::string& k) {
+    return !k.empty() &&
+           std::all_of(k.begin(), k.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  };
+  if (whole(a) != whole(b)) return whole(a);
+  if (whole(a) && a.size() != b.size()) return a.size() < b.size();
+  return a < b;
+}
 
 // A table with one row per entry of a JSON object (its key first), the given columns of each
 // entry; empty when the object is empty or missing.
@@ -152,10 +180,17 @@ std::string table_of(const json& object, const char* heading, const char* first,
       fmt::format("<div class=\"block\"><h3>{}</h3>\n<table>\n<tr><th>{}</th>", heading, first);
   for (const auto& c : columns) s += fmt::format("<th>{}</th>", c.label);
   s += "</tr>\n";
-  for (const auto& [name, entry] : object.items()) {
+  std::vector<std::string> names;
+  for (const auto& item : object.items()) names.push_back(item.key());
+  std::sort(names.begin(), names.end(), key_before);
+  for (const auto& name : names) {
+    const json& entry = object[name];
     s += fmt::format("<tr><td>{}</td>", xml_escaped(name));
-    for (const auto& c : columns)
-      s += fmt::format("<td>{}</td>", entry.contains(c.key) ? cell(entry[c.key]) : "—");
+    for (const auto& c : columns) {
+      const bool none = !entry.contains(c.key) ||
+                        (c.negative_is_none && entry[c.key].is_number() && entry[c.key] < 0);
+      s += fmt::format("<td>{}</td>", none ? "—" : cell(entry[c.key]));
+    }
     s += "</tr>\n";
   }
   return s + "</table></div>\n";
@@ -220,7 +255,7 @@ struct Curve {
 
 // A figure of history columns against time, or "" when none of the columns is in the history
 // (or, with skip_zero, every one that is holds only zeros).
-std::string plot_figure(const History& h, const std::string& id, const std::string& title,
+std::string plot_figure(const HistoryTable& h, const std::string& id, const std::string& title,
                         const std::string& y_label, const std::vector<Curve>& curves,
                         bool stacked = false, bool skip_zero = false, double scale = 1) {
   Plot p;
@@ -253,7 +288,7 @@ std::string plot_figure(const History& h, const std::string& id, const std::stri
 }
 
 // The names <N> of the columns <prefix><N><suffix>, in the history's order.
-std::vector<std::string> names_of(const History& h, const std::string& prefix,
+std::vector<std::string> names_of(const HistoryTable& h, const std::string& prefix,
                                   const std::string& suffix) {
   std::vector<std::string> out;
   for (const auto& c : h.header)
@@ -262,19 +297,22 @@ std::vector<std::string> names_of(const History& h, const std::string& prefix,
   return out;
 }
 
-std::string plots(const History& h) {
+std::string plots(const HistoryTable& h, const json& summary) {
   std::string s;
+  const auto walls = real_names(summary, "walls"), barriers = real_names(summary, "barriers");
+  const auto part_names = real_names(summary, "parts");
+  const auto body_names = real_names(summary, "rigid_bodies");
   // Forces: per wall its CFC 60 force where the history has it, as crash tests read it.
   std::vector<Curve> forces;
   for (const auto& w : names_of(h, "wall_", "_force_kN")) {
     const std::string cfc = "wall_" + w + "_force_cfc60_kN";
     if (h.has(cfc))
-      forces.push_back({cfc, "wall " + w + " (CFC 60)"});
+      forces.push_back({cfc, "wall " + real_name(walls, w) + " (CFC 60)"});
     else
-      forces.push_back({"wall_" + w + "_force_kN", "wall " + w});
+      forces.push_back({"wall_" + w + "_force_kN", "wall " + real_name(walls, w)});
   }
   for (const auto& b : names_of(h, "barrier_", "_force_kN"))
-    forces.push_back({"barrier_" + b + "_force_kN", "barrier " + b});
+    forces.push_back({"barrier_" + b + "_force_kN", "barrier " + real_name(barriers, b)});
   s += plot_figure(h, "force", "Wall and barrier force", "force (kN)", forces);
   // The c.g. velocity and shortening of the seed's Fig. 19: the crash body's, else the first
   // rigid body's.
@@ -284,7 +322,7 @@ std::string plots(const History& h) {
   if (!h.has(velocity) && !bodies.empty()) {
     velocity = "body_" + bodies.front() + "_vx_m_per_s";
     displacement = "body_" + bodies.front() + "_ux_mm";
-    which = "body " + bodies.front() + ", x";
+    which = "body " + real_name(body_names, bodies.front()) + ", x";
   }
   s += plot_figure(h, "velocity", "Centre-of-gravity velocity (" + which + ")", "velocity (m/s)",
                    {{velocity, "velocity"}});
@@ -307,7 +345,7 @@ std::string plots(const History& h) {
                    {{"energy_balance_error", "balance error"}}, false, false, 100);
   std::vector<Curve> parts;
   for (const auto& p : names_of(h, "part_", "_energy_J"))
-    parts.push_back({"part_" + p + "_energy_J", p});
+    parts.push_back({"part_" + p + "_energy_J", real_name(part_names, p)});
   s += plot_figure(h, "part_energy", "Internal energy per part (stacked)", "energy (J)", parts,
                    true);
   return s;
@@ -483,11 +521,14 @@ std::string view_svg(const VtuState& s, const Box& box, int u, int v, double sca
 
 std::string frames_section(const std::vector<LoadedState>& states,
                            const std::vector<Obstacle>& obstacles) {
-  std::string s = "<section id=\"frames\">\n<h2>Deformed structure every 10 ms</h2>\n";
-  if (states.empty()) return s + "<p>This folder has no states (states.pvd).</p>\n</section>\n";
   std::vector<double> times;
   for (const auto& st : states) times.push_back(st.time_ms);
-  const auto picked = frames_every(times, kFrameInterval);
+  const double interval =
+      frame_interval(times.empty() ? 0 : *std::max_element(times.begin(), times.end()));
+  std::string s = fmt::format("<section id=\"frames\">\n<h2>Deformed structure every {} ms</h2>\n",
+                              number(interval));
+  if (states.empty()) return s + "<p>This folder has no states (states.pvd).</p>\n</section>\n";
+  const auto picked = frames_every(times, interval);
   // One scale for every frame and both views, from the extent of all the frames drawn, so
   // that the frames compare at a glance; a flat extent gets a sliver of the largest one.
   Box box;
@@ -517,9 +558,11 @@ std::string frames_section(const std::vector<LoadedState>& states,
   const double scale =
       std::min({kViewWidth / (box.hi[0] - box.lo[0]), kViewHeight / (box.hi[1] - box.lo[1]),
                 kViewHeight / (box.hi[2] - box.lo[2])});
-  s +=
-      "<p>The states nearest to every 10 ms, from the top (x–y) and from the side (x–z), all "
-      "at one scale; rigid walls in grey, barriers' blocks in brown.</p>\n<div class=\"frames\">\n";
+  s += fmt::format(
+      "<p>The states nearest to every {} ms and the last state, from the top (x–y) "
+      "and from the side (x–z), all at one scale; rigid walls in grey, barriers' "
+      "blocks in brown.</p>\n<div class=\"frames\">\n",
+      number(interval));
   for (std::size_t k : picked) {
     const auto& st = states[k];
     s += fmt::format(
@@ -768,15 +811,16 @@ std::vector<LoadedState> load_states(const std::filesystem::path& dir) {
   try {
     files = parse_pvd(*pvd);
   } catch (const std::runtime_error& e) {
-    throw ReportInputError(std::string("states.pvd: ") + e.what());
+    throw ReportInputError((dir / "states.pvd").string() + ": " + e.what());
   }
   for (const auto& f : files) {
     const auto text = read_text(dir / f.file);
-    if (!text) throw ReportInputError(f.file + ": cannot read it (listed in states.pvd)");
+    if (!text)
+      throw ReportInputError((dir / f.file).string() + ": no such file (listed in states.pvd)");
     try {
       out.push_back({f.time_ms, parse_vtu(*text)});
     } catch (const std::runtime_error& e) {
-      throw ReportInputError(f.file + ": " + e.what());
+      throw ReportInputError((dir / f.file).string() + ": " + e.what());
     }
   }
   return out;
@@ -818,6 +862,12 @@ VtuState parse_vtu(const std::string& text) {
 }
 
 std::vector<StateFile> parse_pvd(const std::string& text) {
+  // Without this, any text without a <DataSet> would pass for a collection of no states.
+  const std::size_t collection = text.find("<Collection");
+  if (text.find("<VTKFile") == std::string::npos || collection == std::string::npos ||
+      text.find("</Collection>", collection) == std::string::npos)
+    throw std::runtime_error(
+        "not a ParaView collection (no <VTKFile> with <Collection>...</Collection>)");
   std::vector<StateFile> out;
   for (std::size_t at = text.find("<DataSet"); at != std::string::npos;
        at = text.find("<DataSet", at + 1)) {
@@ -831,17 +881,28 @@ std::vector<StateFile> parse_pvd(const std::string& text) {
   return out;
 }
 
+double frame_interval(double last_ms) {
+  double interval = kFrameInterval;
+  for (double decade = 1; last_ms > 0 && last_ms < 3 * interval && decade > 1e-6; decade /= 10)
+    for (double step : {5.0, 2.0, 1.0})
+      if (last_ms < 3 * interval) interval = step * decade;
+  return interval;
+}
+
 std::vector<std::size_t> frames_every(const std::vector<double>& times_ms, double interval_ms) {
   std::vector<std::size_t> out;
   if (times_ms.empty() || !(interval_ms > 0)) return out;
-  const double last = *std::max_element(times_ms.begin(), times_ms.end());
-  for (int k = 0; double(k) * interval_ms <= last + 0.5 * interval_ms; ++k) {
+  const auto last =
+      std::size_t(std::max_element(times_ms.begin(), times_ms.end()) - times_ms.begin());
+  for (int k = 0; double(k) * interval_ms <= times_ms[last] + 0.5 * interval_ms; ++k) {
     const double target = double(k) * interval_ms;
     std::size_t best = 0;
     for (std::size_t i = 1; i < times_ms.size(); ++i)
       if (std::abs(times_ms[i] - target) < std::abs(times_ms[best] - target)) best = i;
     if (std::find(out.begin(), out.end(), best) == out.end()) out.push_back(best);
   }
+  // Where the run ended (an interrupted or unstable run's last good state) is always shown.
+  if (std::find(out.begin(), out.end(), last) == out.end()) out.push_back(last);
   std::sort(out.begin(), out.end(),
             [&](std::size_t a, std::size_t b) { return times_ms[a] < times_ms[b]; });
   return out;
@@ -849,27 +910,23 @@ std::vector<std::size_t> frames_every(const std::vector<double>& times_ms, doubl
 
 std::string report_html(const std::string& dir_name, const ReportOptions& options) {
   const std::filesystem::path dir(dir_name);
-  if (!std::filesystem::is_directory(dir)) throw ReportInputError("no such folder");
+  if (!std::filesystem::exists(dir)) throw ReportInputError(dir_name + ": no such folder");
+  if (!std::filesystem::is_directory(dir))
+    throw ReportInputError(dir_name + ": not a folder (give the results folder of macrocrash run)");
   const auto summary_text = read_text(dir / "summary.json");
   if (!summary_text)
-    throw ReportInputError("no summary.json (not a results folder of macrocrash run)");
-  if (!std::filesystem::is_regular_file(dir / "history.csv"))
-    throw ReportInputError("no history.csv (not a results folder of macrocrash run)");
+    throw ReportInputError(dir_name + ": no summary.json (not a results folder of macrocrash run)");
+  if (!std::filesystem::exists(dir / "history.csv"))
+    throw ReportInputError(dir_name + ": no history.csv (not a results folder of macrocrash run)");
   json summary;
+  const std::string summary_file = (dir / "summary.json").string();
   try {
     summary = json::parse(*summary_text);
   } catch (const json::parse_error& e) {
-    throw ReportInputError(std::string("summary.json: not valid JSON: ") + e.what());
+    throw ReportInputError(summary_file + ": not valid JSON: " + e.what());
   }
-  if (!summary.is_object()) throw ReportInputError("summary.json: not a JSON object");
-  History history;
-  try {
-    history = read_history((dir / "history.csv").string());
-  } catch (const ReportInputError&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw ReportInputError(std::string("history.csv: ") + e.what());
-  }
+  if (!summary.is_object()) throw ReportInputError(summary_file + ": not a JSON object");
+  const HistoryTable history = read_history((dir / "history.csv").string());
   const auto states = load_states(dir);
 
   const std::string title = text_of(summary, "title");
@@ -888,15 +945,15 @@ std::string report_html(const std::string& dir_name, const ReportOptions& option
                       {"peak_force_cfc60_kN", "CFC 60 peak (kN)"},
                       {"mean_force_kN", "Mean force (kN)"},
                       {"impulse_N_s", "Impulse (N s)"},
-                      {"contact_start_ms", "Contact from (ms)"},
-                      {"contact_end_ms", "to (ms)"}});
+                      {"contact_start_ms", "Contact from (ms)", true},
+                      {"contact_end_ms", "to (ms)", true}});
   tables += table_of(summary.value("barriers", json()), "Barriers", "Barrier",
                      {{"peak_force_kN", "Peak force (kN)"},
                       {"impulse_N_s", "Impulse (N s)"},
                       {"energy_J", "Energy (J)"},
                       {"max_crush_mm", "Largest crush (mm)"},
-                      {"contact_start_ms", "Contact from (ms)"},
-                      {"contact_end_ms", "to (ms)"}});
+                      {"contact_start_ms", "Contact from (ms)", true},
+                      {"contact_end_ms", "to (ms)", true}});
   tables += table_of(summary.value("rigid_bodies", json()), "Rigid bodies (centre of mass)", "Body",
                      {{"displacement_mm", "Displacement (mm)"},
                       {"velocity_m_per_s", "Velocity (m/s)"},
@@ -930,7 +987,7 @@ std::string report_html(const std::string& dir_name, const ReportOptions& option
                 {"initial", "Initial (J)"}});
   h += "<section id=\"tables\">\n<h2>Figures</h2>\n<div class=\"blocks\">\n" + tables +
        "</div>\n</section>\n";
-  h += "<section id=\"plots\">\n<h2>Plots</h2>\n<div class=\"plots\">\n" + plots(history) +
+  h += "<section id=\"plots\">\n<h2>Plots</h2>\n<div class=\"plots\">\n" + plots(history, summary) +
        "</div>\n</section>\n";
   h += frames_section(states, obstacles_of(summary));
   h += "<section id=\"view3d\">\n<h2>3-D view</h2>\n";

@@ -30,13 +30,18 @@ struct StateFile {
 std::vector<StateFile> parse_pvd(const std::string& text);
 
 // The states drawn as frames: for each of 0, interval, 2 interval, ... the state nearest to it,
-// each state once, in time order; a target more than half an interval past the last state is
-// left out (so a run of 67 ms with states every 5 ms gets 0, 10, ..., 60, and 70 ~ 67 is not
-// drawn twice).
+// and the last state, each state once, in time order; a target more than half an interval past
+// the last state is left out (so a run of 67 ms with states every 5 ms gets 0, 10, ..., 60 and
+// 67, nearest to 70, once).
 std::vector<std::size_t> frames_every(const std::vector<double>& times_ms, double interval_ms);
 
-// The folder is not a results folder, or one of its files cannot be read: the message says
-// which file and what is wrong (without the folder, which the caller puts in front).
+// The frames' interval for a run whose last state is at last_ms: 10 ms (the seed's Fig. 20),
+// or for a run shorter than 30 ms the largest of 5, 2, 1, 0.5, 0.2 ... ms that still gives
+// three intervals, so that a short run shows a few frames and not t = 0 alone.
+double frame_interval(double last_ms);
+
+// The folder is not a results folder, or one of its files cannot be read: the message is the
+// whole line, starting with the folder or with the file and line that is wrong.
 class ReportInputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
