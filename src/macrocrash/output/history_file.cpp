@@ -99,6 +99,8 @@ HistoryTable read_history_file(const std::string& path) {
   return table;
 }
 
-std::string history_column_name(const std::string& name) { return model::history_name(name); }
+std::string history_column_name(const std::string& name) {
+  return model::history_name(name);
+}
 
 }  // namespace macrocrash::output
