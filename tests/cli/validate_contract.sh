@@ -141,10 +141,11 @@ for cell in '1.5x' 'nan' '-1.5'; do
   fi
 done
 
-# Rows the SuperBeam runs cannot make do not end the validation (they aborted it: a striker
-# that compacts the tube went unstable on its stack; a member shorter than two folds was
-# refused): the section module's figures stand and the note says why. A BOM before the header
-# and a line break inside a quoted cell are read as one table of two rows.
+# Rows the SuperBeam runs cannot make do not end the validation (a member shorter than two
+# folds is refused by the model; it aborted the validation): the section module's figures
+# stand and the note says why. A striker with ten times what the folds absorb (it went
+# unstable on the stack and aborted the validation) stops on the stack within the tube. A BOM
+# before the header and a line break inside a quoted cell are read as one table of two rows.
 ODD="$WORK/odd"
 mkdir -p "$ODD"
 python3 - "$header" "$ODD/axial.csv" <<'PY'
@@ -165,7 +166,7 @@ with open(sys.argv[2], "w", newline="") as f:
 PY
 run_in "$WORK" validate "$ODD" --report out/odd.md
 if [ "$rc" -eq 0 ] && grep -q '| axial.csv | axial | 2 |' "$WORK/out/odd.md" &&
-  grep -q 'compacts: .*SuperBeam drop run not made: unstable' "$WORK/out/odd.md" &&
+  grep -q '| compacts | fe | rectangle | stop_distance_superbeam_mm' "$WORK/out/odd.md" &&
   grep -q 'short: .*SuperBeam drop run not made: .*two fold lengths' "$WORK/out/odd.md" &&
   grep -q '| compacts | fe | rectangle | stop_distance_mm' "$WORK/out/odd.md"; then
   ok "unrunnable SuperBeam rows are noted, the rest reported"
@@ -175,9 +176,10 @@ fi
 # The compacting striker's stop is the tube's useful stroke, not 700 mm of a 300 mm tube.
 if python3 - "$WORK/out/odd.md" <<'PY'
 import re, sys
-line = next(l for l in open(sys.argv[1]) if l.startswith("| compacts | fe | rectangle | stop_distance_mm"))
-predicted = float(line.split("|")[5])
-assert predicted <= 300, predicted
+for q in ("stop_distance_mm", "stop_distance_superbeam_mm"):
+    line = next(l for l in open(sys.argv[1]) if l.startswith("| compacts | fe | rectangle | " + q + " "))
+    predicted = float(line.split("|")[5])
+    assert predicted < 300, (q, predicted)
 PY
 then ok "a compacting striker stops within the tube"; else fail "a compacting striker stops within the tube" "$(grep 'compacts | fe' "$WORK/out/odd.md")"; fi
 

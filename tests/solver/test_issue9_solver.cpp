@@ -255,29 +255,97 @@ section::SectionResult tube_analysis() {
   return section::analyse(spec, steel, {});
 }
 
-TEST(CompactedSuperBeam, ForceStopsAtTheSquashLoadOfTheFoldStack) {
+TEST(CompactedSuperBeam, ForceFollowsTheSquashLoadOfTheFoldStack) {
   // docs/derivations.md §9.1: once its folds are compacted the element stiffens like solid
   // material, but the stack is not stronger than its material: a fold's A 2H packed into the
-  // stack height s yields at sigma0 A 2H / s. Without that bound the compacted rails of a front
-  // module carried 3855 kN each (6.9 GPa in their walls) and threw the cell back at 6.7 m/s.
-  // A 300 mm tube pushed at 1 m/s to 285 mm, far past its useful stroke (9 folds, 237 mm).
+  // stack height s yields at sigma0 A 2H / s (464.7 kN here), and squashed on to a height h the
+  // element's material yields at sigma0 A L / h, that load times h_c / h (h_c = L minus the
+  // crushable length, the height at compaction). Without a bound the compacted rails of a
+  // front module carried 3855 kN each (6.9 GPa in their walls) and threw the cell back at
+  // 6.7 m/s; held at the compaction value, a heavy striker ran the element through to zero
+  // length and its force was no longer finite. A 300 mm tube pushed at 1 m/s to 285 mm, far
+  // past its useful stroke (9 folds, 237 mm): the force at 260 and 280 mm of travel against the
+  // law at the element's plastic crush then, and never above it.
   const auto r = tube_analysis();
   const double squash = r.flow_stress * r.area * r.fold_length / r.stack_height_per_fold;
   std::string text = crushed_member(1, false);
   text.replace(text.find("end_time: 200 ms"), 16, "end_time: 285 ms");
   Simulation sim(testing::model_from(text, "compacted"));
+  const auto& g = superbeams(sim);
+  const double L = 300, compacted_height = L - g.props[0].crushable_length;
+  auto law = [&](double crush) { return squash * std::max(1.0, compacted_height / (L - crush)); };
   const auto top = std::size_t(sim.node_index(2)), root = std::size_t(sim.node_index(1));
-  double force_at_280 = 0, largest = 0;
+  std::vector<std::pair<double, double>> at;  // force, law, at 260 and 280 mm
+  double worst = 0;
   run_to(sim, 285, [&] {
-    const double f = std::abs(sim.reaction(root).z());
-    largest = std::max(largest, f);
-    if (force_at_280 == 0 && -sim.displacement(top).z() >= 280) force_at_280 = f;
+    const double f = std::abs(sim.reaction(root).z()), travel = -sim.displacement(top).z();
+    worst = std::max(worst, f / law(g.state[0].crush));
+    if (at.size() < 2 && travel >= (at.empty() ? 260 : 280))
+      at.emplace_back(f, law(g.state[0].crush));
   });
+  ASSERT_EQ(at.size(), 2u);
   std::printf(
-      "measured: compacted force %.1f kN (largest %.1f) against sigma0 A 2H / s = %.1f kN\n",
-      force_at_280, largest, squash);
-  EXPECT_NEAR(force_at_280 / squash, 1.0, 0.02);
-  EXPECT_LT(largest, 1.05 * squash);
+      "measured: compacted force %.1f / %.1f kN against the law's %.1f / %.1f kN "
+      "(sigma0 A 2H / s = %.1f kN), largest ratio %.4f\n",
+      at[0].first, at[1].first, at[0].second, at[1].second, squash, worst);
+  for (const auto& [f, expected] : at) EXPECT_NEAR(f / expected, 1.0, 0.02);
+  EXPECT_GT(at[1].first, 2 * squash);  // it rises: the stack does not run through
+  EXPECT_LT(worst, 1.05);
+}
+
+TEST(CompactedSuperBeam, AStrikerWithTenTimesWhatTheFoldsAbsorbStopsOnTheStack) {
+  // 500 kg at 15 m/s (56.3 kJ) on a 300 mm tube of 50 x 50 x 1.5 mm whose folds absorb about
+  // 5 kJ: the stack, squashed, stops it short of the tube's length. With the stack's load held
+  // at its compaction value the element was run through to zero length and the run stopped
+  // at 21.7 ms with a force that was not finite. Hand check of where it stops: what the folds
+  // leave, E - W, goes into the squash law's work S h_c ln(h_c / h) and the elastic energy
+  // F^2 / 2k at the stop, F = S h_c / h, k = EA / L (solved for h by bisection). That elastic
+  // energy is given back: the element's stiffness is the tube's, not the far stiffer solid
+  // stack's, so the rebound (10 % of E here) is more than a real stack gives back.
+  const std::string text =
+      std::string(kSteel) +
+      "sections: {tube: {shape: rectangle, width: 50 mm, height: 50 mm, "
+      "thickness: 1.5 mm, material: steel}}\n"
+      "nodes: {1: [0, 0, 0], 2: [300, 0, 0]}\n"
+      "elements:\n"
+      "  - {id: 1, type: superbeam, nodes: [1, 2], section: tube, "
+      "orientation: [0, 0, 1]}\n"
+      "  - {id: 2, type: mass, node: 2, mass: 500 kg}\n"
+      "fixed: [{nodes: [1], dofs: all}, {nodes: [2], dofs: [y, z, rx, ry, rz]}]\n"
+      "initial_velocity: [{nodes: [2], velocity: [-15 m/s, 0, 0]}]\n"
+      "control: {end_time: 30 ms}\n";
+  Simulation sim(testing::model_from(text, "striker_on_stack"));
+  const auto& g = superbeams(sim);
+  const auto tip = std::size_t(sim.node_index(2));
+  double deepest = 0, at_compaction = -1, worst = 0;
+  run_to(sim, 30, [&] {
+    deepest = std::max(deepest, g.state[0].crush);
+    if (at_compaction < 0 && g.state[0].crush >= g.props[0].crushable_length)
+      at_compaction = g.state[0].energy_axial;
+    worst = std::max(worst, sim.energies().balance_error);
+  });
+  const double E = 0.5 * 500 * 15 * 15;  // kg (m/s)^2 = J = kN mm
+  const double S = g.props[0].stack_squash_load, hc = 300 - g.props[0].crushable_length;
+  const double k = g.props[0].EA / 300;
+  auto elastic = [&](double h) { return std::pow(S * hc / h, 2) / (2 * k); };
+  auto taken = [&](double h) { return S * hc * std::log(hc / h) + elastic(h); };
+  double lo = 1e-3, hi = hc;  // taken() falls as h grows
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (taken(mid) > E - at_compaction ? lo : hi) = mid;
+  }
+  const double h = 0.5 * (lo + hi);
+  const double rebound = 0.5 * 500 * std::pow(sim.velocity(tip).x(), 2);
+  std::printf(
+      "measured: deepest plastic crush %.2f mm (hand: %.2f mm), work to compaction %.0f J, "
+      "balance %.2e, rebound %.3f m/s (%.0f J; hand F^2/2k %.0f J)\n",
+      deepest, 300 - h, at_compaction, worst, sim.velocity(tip).x(), rebound, elastic(h));
+  EXPECT_NEAR(deepest, 300 - h, 0.05 * h);
+  EXPECT_LT(worst, 0.01);
+  // At most that elastic energy comes back (the tube, pulled by the striker leaving it, then
+  // yields in tension and keeps some).
+  EXPECT_LT(rebound, 1.01 * elastic(h));
+  EXPECT_GT(rebound, 0.5 * elastic(h));
 }
 
 TEST(TriggeredSuperBeam, EveryFoldDissipatesTheSectionsMeanForceTimesItsCrush) {

@@ -205,7 +205,17 @@ double SuperBeamGroup::crush_capacity(const SuperBeamProperties& p, double own_c
   // packed into the stack height s it leaves, yields at sigma0 A 2H / s.
   const double over = std::max(own_crush - p.crushable_length, member_crush - member_crushable);
   if (over < 0) return lobe_force;
-  return std::max(lobe_force, std::min(lobe_force + p.EA / p.length * over, p.stack_squash_load));
+  // Squashing the stack further packs the element's material into a shorter height h: the
+  // solid it is then yields at sigma0 A L / h, the squash load at compaction times h_c / h
+  // (its material is conserved; at h_c the two agree, §9.1). With the load held at its
+  // compaction value a striker with more energy than the stack absorbs ran the element
+  // through to zero length, where its force was no longer finite (a 500 kg striker at 15 m/s
+  // on a 300 mm tube of 50 x 50 x 1.5 mm).
+  const double compacted_height = std::max(p.length - p.crushable_length, 0.0);
+  const double height = std::max(p.length - own_crush, 1e-3 * p.length);
+  const double squash =
+      p.stack_squash_load * std::max(1.0, compacted_height / std::max(height, 1e-300));
+  return std::max(lobe_force, std::min(lobe_force + p.EA / p.length * over, squash));
 }
 
 void SuperBeamGroup::prepare() {
