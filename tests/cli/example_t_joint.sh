@@ -5,8 +5,8 @@
 # 2025 / 285 kN (5 %) and at least 90 % of it, the horizontal legs elastic and the post in bending
 # collapse, kinetic energy below 2 % of the internal one and the energy balance below 1 %. The
 # hinge softens from the collapse on (docs/derivations.md §9.2, eq. 9.2i), so the force peaks
-# when the root moment first reaches the collapse moment, at 2.5 mm of push (the force peaks at
-# 3.2 mm), while the horizontal tube still vibrates under the post: the root moment is then
+# when the root moment first reaches the collapse moment, at 2.5 mm of push (the force's
+# magnitude peaks at 2.47 mm, its diagonal component, which this test checks, at 2.28 mm), while the horizontal tube still vibrates under the post: the root moment is then
 # about 1.09 times the force times 285 mm (the ratio is 1.00 from 8 mm of push on).
 # usage: example_t_joint.sh MACROCRASH_BINARY EXAMPLES_DIR
 set -u
