@@ -308,6 +308,44 @@ TEST(BodyContact, ABoxThatWentPastAFiniteWallsEdgeIsBesideItNotOnIt) {
   EXPECT_EQ(sim.body_skins()[0].record.peak, 0.0);
 }
 
+TEST(BodyContact, ABoxOverhangingAFiniteWallsEdgeRestsOnItWhereItLiesOverIt) {
+  // A 100 kg box 200 x 200 x 100 mm lands at 0.5 m/s, under gravity, on a 200 x 200 mm table,
+  // overhanging its edge by 50 mm (it spans x = -50 ... 150, the table -100 ... 100) with its
+  // centre of mass over the table (x = 50). The face presses the table over x = -50 ... 100:
+  // landing flat, the skin's 50 kN/mm takes the 12.5 + 1 J in sqrt(2 x 13.5 / 50) = 0.73 mm.
+  // With the two corners in front of the rectangle as its only points, the box tipped about
+  // them, its face went through the table's edge unopposed, and it sank 51 mm until its node
+  // landed on the table (364 kN), then turned on through it. Left (docs/derivations.md §16): the
+  // force, the curve at the deepest point, acts at the points' penetration-weighted middle, so
+  // a box rocking between the edge and its corners makes energy: it bounces to 21 mm where it
+  // would stay on the table (the wall's energy -9 J of the 13.5 J).
+  const auto m = testing::model_from(
+      "nodes: {1: [50, 0, 51]}\n"
+      "gravity: [0, 0, -9.81 m/s^2]\n"
+      "rigid_bodies:\n"
+      "  - {name: crate, nodes: [1], mass: 100 kg, inertia: [4e5, 4e5, 6e5],\n"
+      "     contact: {box: {centre: [50, 0, 51], half_sizes: [100, 100, 50]},\n"
+      "               crush: [[0, 0], [1 mm, 50 kN], [200 mm, 50 kN]]}}\n"
+      "initial_velocity: [{nodes: [1], velocity: [0, 0, -0.5 m/s]}]\n"
+      "walls: [{name: table, point: [0, 0, 0], normal: [0, 0, 1], size: [200, 200], up: [0, 1, "
+      "0]}]\n"
+      "control: {end_time: 150 ms}\n",
+      "skin_overhang");
+  Simulation sim(m);
+  double lowest = 1e9;
+  while (sim.time() < 150) {
+    sim.step();
+    lowest = std::min(lowest, sim.nodes().x[sim.rigid_body_node(0)].z());
+  }
+  std::printf("measured: deepest skin crush %.3f mm, lowest centre %.2f mm\n",
+              sim.body_skins()[0].record.max_crush, lowest);
+  EXPECT_LT(sim.body_skins()[0].record.max_crush, 1.2 * std::sqrt(2 * 13.5 / 50));
+  // The face never goes through: the centre stays about a half height up (it sank to the
+  // table's plane before), less the crush and the rocking's tilt.
+  EXPECT_GT(lowest, 45);
+  EXPECT_LT(std::abs(sim.rigid_body_rotation(0).y()), 0.1);
+}
+
 TEST(BodyContact, ABoxSlidingOnAFloorWithFrictionStopsWhereCoulombSays) {
   // A 100 kg box resting on its skin on a floor with friction 0.3, under gravity, sliding at
   // 2 m/s: it slows at mu g = 2.942 m/s^2 and stops after v^2 / (2 mu g) = 679.8 mm, in

@@ -75,6 +75,66 @@ std::size_t Simulation::join_straight_members(std::size_t members) {
   return index.size();
 }
 
+namespace {
+
+// Where a box that overhangs a finite wall's rectangle can press it besides its own corners in
+// front of the rectangle: the points where its edges cross the sides of the rectangle's prism
+// (the prism of the rectangle along the normal), and on each of the prism's four edge lines the
+// box's point farthest behind the plane. The deepest point of the box within the prism is a
+// vertex of their intersection, one of these or a corner (a linear function over a convex
+// polytope). Empty for a box wholly in front of the rectangle or wholly beside it.
+std::vector<Vec3> box_points_on_rectangle_edges(const Vec3& centre, const Mat3& axes,
+                                                const Vec3& half, const model::Wall& wall,
+                                                const Vec3& plane_point) {
+  std::vector<Vec3> out;
+  const Vec3 across = wall.up.cross(wall.normal), up = wall.up;
+  const double hw = 0.5 * wall.width, hh = 0.5 * wall.height;
+  auto in_prism = [&](const Vec3& x, double slack) {
+    const Vec3 r = x - plane_point;
+    return std::abs(r.dot(across)) <= hw + slack && std::abs(r.dot(up)) <= hh + slack;
+  };
+  const std::vector<Vec3> corners = box_corners(centre, axes, half);
+  // The box's twelve edges: corners differing in one index bit.
+  for (int a = 0; a < 8; ++a)
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      const int b = a | bit;
+      if (b == a) continue;
+      const Vec3 &p = corners[std::size_t(a)], &q = corners[std::size_t(b)];
+      for (const auto& [dir, limit] : {std::pair{across, hw}, std::pair{up, hh}})
+        for (const double side : {-limit, limit}) {
+          const double dp = (p - plane_point).dot(dir) - side,
+                       dq = (q - plane_point).dot(dir) - side;
+          if ((dp < 0) == (dq < 0) || dp == dq) continue;
+          const Vec3 x = p + dp / (dp - dq) * (q - p);
+          if (in_prism(x, 1e-9 * (limit + 1))) out.push_back(x);
+        }
+    }
+  // The prism's edge lines through the rectangle's corners: the part of each line inside the
+  // box (slabs along the box's axes), its point farthest behind the plane.
+  for (const double u : {-hw, hw})
+    for (const double v : {-hh, hh}) {
+      const Vec3 origin = plane_point + u * across + v * up;
+      double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+      bool inside = true;
+      for (int k = 0; k < 3 && inside; ++k) {
+        const Vec3 axis = axes.col(k);
+        const double o = (origin - centre).dot(axis), d = -wall.normal.dot(axis);
+        if (std::abs(d) < 1e-12) {
+          inside = std::abs(o) <= half[k];
+          continue;
+        }
+        double t0 = (-half[k] - o) / d, t1 = (half[k] - o) / d;
+        if (t0 > t1) std::swap(t0, t1);
+        lo = std::max(lo, t0);
+        hi = std::min(hi, t1);
+      }
+      if (inside && lo <= hi && std::isfinite(hi)) out.push_back(origin - hi * wall.normal);
+    }
+  return out;
+}
+
+}  // namespace
+
 void Simulation::assemble_body_contacts(const model::Model& m) {
   std::map<int, const model::ElementSpec*> spec_of;
   for (const auto& e : m.elements) spec_of[e.id] = &e;
@@ -341,6 +401,39 @@ void Simulation::body_contact() {
       }
       contact.beside &= in_front;
       contact.in_front = in_front;
+      // A box overhanging the rectangle's edge presses it where it lies over it, not only at
+      // its corners in front: with those alone a box whose centre of mass was over the wall
+      // tipped about its two corners there and its face went through the edge unopposed
+      // (docs/derivations.md §16). Points on the edges count once the box presses at a corner,
+      // has pressed there the step before, or arrives from the front (as a corner does).
+      std::vector<Vec3>& edge_points = skin_edge_points_;
+      edge_points.clear();
+      if (finite && !s.sphere) {
+        edge_points = box_points_on_rectangle_edges(centre, A, s.half, wall, plane);
+        // Each point once: a corner on the rectangle's edge, or an edge lying on its side
+        // plane, is found more than once (and by round-off on one side only), and a point
+        // counted twice pulls the force towards itself.
+        const double same = 1e-6 * (1 + s.half.maxCoeff());
+        std::erase_if(edge_points, [&](const Vec3& x) {
+          for (const Vec3& c : points)
+            if ((x - c).norm() <= same) return true;
+          return false;
+        });
+        for (std::size_t i = 0; i < edge_points.size(); ++i)
+          for (std::size_t j = edge_points.size(); j-- > i + 1;)
+            if ((edge_points[i] - edge_points[j]).norm() <= same)
+              edge_points.erase(edge_points.begin() + long(j));
+        double deepest_edge = -std::numeric_limits<double>::infinity();
+        for (const Vec3& x : edge_points)
+          deepest_edge = std::max(deepest_edge, (plane - x).dot(wall.normal));
+        const bool edges_count = !edge_points.empty() &&
+                                 (covered != 0 || contact.edges_pressing || deepest_edge <= travel);
+        if (!edges_count) edge_points.clear();
+        contact.edges_pressing = edges_count && deepest_edge > 0;
+        if (edges_count && deepest_edge > deepest) deepest = deepest_edge;
+      } else {
+        contact.edges_pressing = false;
+      }
       if (!std::isfinite(deepest)) continue;  // off a finite wall's edge
       if (deepest <= 0 && s.walls[w].deepest == 0) continue;
       const double f = s.walls[w].force(s.crush, s.stiffness, deepest);
@@ -358,8 +451,13 @@ void Simulation::body_contact() {
           at += penetration[k] * points[k];
           weight += penetration[k];
         }
+      for (const Vec3& x : edge_points)
+        if (const double pen = (plane - x).dot(wall.normal); pen > 0) {
+          at += pen * x;
+          weight += pen;
+        }
       // (Round-off can leave a force with no point in: it acts at the deepest, as it is.)
-      at = weight > 0 ? Vec3(at / weight) : points[deepest_point];
+      at = weight > 0 ? Vec3(at / weight) : covered ? points[deepest_point] : edge_points.front();
       if (s.sphere) at -= s.radius * wall.normal;
       push_contact(k, at, f * wall.normal);
       if (wall.friction > 0) skin_friction(k, at, wall, f);

@@ -22,6 +22,9 @@ struct SkinContact {
   // A wall's, bit k for the box's corner k: in front of its rectangle last step; gone round its
   // edge (beside it, not on it).
   unsigned in_front = 0, beside = 0;
+  // A box overhanging a finite wall's edge: its points on the rectangle's edges pressed it
+  // last step (they may stay in however deep, as a corner in front may).
+  bool edges_pressing = false;
   double force(const Curve& crush, double stiffness, double penetration);
 };
 

@@ -249,6 +249,7 @@ class Simulation {
   void assemble_body_contacts(const model::Model& m);
   // Groups the contact segments' members into straight lines; returns how many contacts.
   std::size_t join_straight_members(std::size_t members);
+  std::vector<Vec3> skin_edge_points_;  // scratch: a box's points on a finite wall's edges
   void push_contact(std::size_t node, const Vec3& point, const Vec3& force);
   void body_contact();
   double skin_frequency() const;
