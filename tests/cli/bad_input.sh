@@ -87,10 +87,11 @@ cl option-velocity-too-fast "--velocity: at most 10000 m/s" --velocity 20000m/s
 cl option-crush-zero "--crush: must be positive" --crush 0
 cl option-crush-negative "--crush: must be positive" --crush -5mm
 cl option-crush-nan "--crush:" --crush nan
+cl option-crush-too-long "--crush: at most 100000 mm" --crush 1e8mm --csv out.csv
 cl option-length-wrong-dimension "--length: expected a length" --length 3kg
 cl option-csv-without-crush "--csv: the force-crush curve needs --crush" --csv out.csv
 # A CLI11-checked option must follow the same one-line rule.
-expect_refused option-curve-points-too-few "--curve-points" "--curve-points" none \
+expect_refused option-curve-points-too-few "command line" "--curve-points" none \
   section "$EXAMPLE" --json out.json --csv out.csv --crush 100mm --curve-points 1
 expect_refused missing-file "$WORK/no-such-file.yaml" "cannot open" optional \
   section "$WORK/no-such-file.yaml" --json out.json --csv out.csv --crush 100mm

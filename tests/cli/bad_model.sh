@@ -104,11 +104,12 @@ else
   ok "$name"
 fi
 
-# 5. Bad command-line values, on the valid model. CLI11-checked options name the option first.
-refused option-threads-zero "--threads" "--threads" none run "$EXAMPLE" -o out --threads 0
-refused option-threads-too-many "--threads" "--threads" none \
+# 5. Bad command-line values, on the valid model: "command line: --option: ...", as every
+# option error.
+refused option-threads-zero "command line" "--threads" none run "$EXAMPLE" -o out --threads 0
+refused option-threads-too-many "command line" "--threads" none \
   run "$EXAMPLE" -o out --threads 100000
-refused option-threads-not-a-number "--threads" "--threads" none \
+refused option-threads-not-a-number "command line" "--threads" none \
   run "$EXAMPLE" -o out --threads two
 refused missing-model-file "$WORK/no-such-model.yaml" "cannot open" optional \
   run "$WORK/no-such-model.yaml" -o out

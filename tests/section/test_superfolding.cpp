@@ -219,6 +219,26 @@ TEST(CrushCurve, EachLobeDissipatesTheMeanForceTimesItsCrushDistance) {
   }
 }
 
+TEST(CrushCurve, CurvePointsBoundTheRows) {
+  // The points on both sides of each lobe's jump count among curve_points (1e8 mm of crush at
+  // 100 points gave 7.6 million rows); where they would take more than half, they are left out.
+  section::AnalysisOptions opt;
+  opt.crush = 300;
+  opt.curve_points = 50;
+  const auto few_lobes = section::analyse(rectangle(54, 54, 1.4), flow_stress_material(0.3), opt);
+  EXPECT_EQ(few_lobes.curve.size(), 50u);
+  EXPECT_NEAR(few_lobes.curve.back().crush, 300, 1e-9);
+  int jumps = 0;
+  for (std::size_t i = 1; i < few_lobes.curve.size(); ++i)
+    jumps += few_lobes.curve[i].crush - few_lobes.curve[i - 1].crush < 1e-6;
+  EXPECT_GT(jumps, 5);  // both sides of every jump are still there
+  opt.crush = 1e5;
+  opt.curve_points = 100;
+  const auto many = section::analyse(rectangle(54, 54, 1.4), flow_stress_material(0.3), opt);
+  EXPECT_EQ(many.curve.size(), 100u);
+  EXPECT_NEAR(many.curve.back().crush, 1e5, 1e-6);
+}
+
 double trapezoid_energy(const std::vector<section::CurvePoint>& curve) {
   double e = 0;
   for (std::size_t i = 1; i < curve.size(); ++i)

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::cerr << e.what() << "\n";                   // one line, exit 2 (bad input)
+    // One line, exit 2 (bad input), named as the options our commands check themselves.
+    std::cerr << "command line: " << e.what() << "\n";
     return 2;
   }
   return exit_code;

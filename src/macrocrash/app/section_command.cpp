@@ -23,6 +23,8 @@ struct SectionArgs {
   int curve_points = 1000;
 };
 
+constexpr double kLongestCrush = 1e5;  // mm
+
 double option_value(const std::string& text, units::Dimension d, const char* name) {
   try {
     const double v = units::parse_as(text, d);
@@ -40,7 +42,15 @@ int run_section(const SectionArgs& a) {
     section_line = input.line;
     section_column = input.column;
     section::AnalysisOptions opt;
-    if (!a.crush.empty()) opt.crush = option_value(a.crush, units::kLength, "--crush");
+    if (!a.crush.empty()) {
+      opt.crush = option_value(a.crush, units::kLength, "--crush");
+      // A crash member crushes over its length, a few metres: 1e9 mm took over a minute to
+      // find nothing a member can do.
+      if (*opt.crush > kLongestCrush)
+        throw InputError{
+            "command line", 0, 0, "--crush",
+            fmt::format("at most {:g} mm (100 m, longer than any member)", kLongestCrush)};
+    }
     if (!a.velocity.empty()) {
       opt.velocity = option_value(a.velocity, units::kVelocity, "--velocity");
       // As a model's velocities are bounded (model_reader.cpp): beyond a crash or a bullet.

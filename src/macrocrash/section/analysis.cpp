@@ -590,11 +590,21 @@ SectionResult analyse(const SectionSpec& spec, const material::Material& mat,
     // points of the curve, so that the trapezoid rule over the curve gives its energy column
     // (it missed ~ half a jump times the spacing per lobe, 0.7 % for the seed tube at 1000
     // points).
-    const double de = r.effective_crush_per_lobe;
+    // The jumps' points count among curve_points, which bound the rows (a crush of 1e8 mm gave
+    // 7.6 million of them for 100): as many even points as are left, and where the jumps alone
+    // would take more than half of them, none of the jumps' points (the curve is then far too
+    // coarse to follow the lobes anyway).
+    double de = r.effective_crush_per_lobe;
+    const double jumps = de > 0 ? std::ceil(stroke / de) - 1 : 0;
+    int even = opt.curve_points;
+    if (jumps > 0 && 4 * jumps <= opt.curve_points)
+      even -= 2 * int(jumps);
+    else
+      de = 0;
     int lobe = 1;
-    for (int i = 0; i < opt.curve_points; ++i) {
-      const double d = stroke * i / (opt.curve_points - 1);
-      for (; de > 0 && lobe * de * (1 + 1e-12) < d; ++lobe) {
+    for (int i = 0; i < even; ++i) {
+      const double d = stroke * i / (even - 1);
+      for (; de > 0 && lobe <= jumps && lobe * de * (1 + 1e-12) < d; ++lobe) {
         add_point(lobe * de * (1 - 1e-12));
         add_point(lobe * de * (1 + 1e-12));
       }
