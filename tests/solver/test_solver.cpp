@@ -573,5 +573,40 @@ TEST(Solver, BlockSlidingOnAKinematicFloorStopsAtTheCoulombDistanceWithoutTurnin
   EXPECT_LT(worst, 0.01);
 }
 
+// A stable step below the smallest a run takes stops it before it starts (exit 3): the message
+// names what sets the step, an element the user can find, not only "control" (review: a spring
+// on a 1e-20 kg mass, and a density of 1e-300 kg/mm^3 stepping on its beams' wave transit).
+TEST(StableStep, TooSmallAStepNamesTheElementThatSetsIt) {
+  auto message = [](const std::string& yaml, const std::string& name) -> std::string {
+    try {
+      const solver::Simulation sim(testing::model_from(yaml, name));
+    } catch (const solver::UnstableRun& e) {
+      return e.message;
+    }
+    return "accepted";
+  };
+  const std::string spring = message(
+      "nodes: {1: [0, 0, 0], 2: [10, 0, 0]}\n"
+      "elements:\n"
+      "  - {id: 7, type: spring, nodes: [1, 2], stiffness: 1}\n"
+      "  - {id: 8, type: mass, node: 2, mass: 1e-20 kg}\n"
+      "fixed: [{nodes: [1], dofs: all}]\n"
+      "control: {end_time: 2 ms}\n",
+      "tiny_step_spring");
+  EXPECT_NE(spring.find("(set by spring element 7)"), std::string::npos) << spring;
+  const std::string wave = message(
+      "materials: {light: {E: 210 GPa, density: 1e-300 kg/m^3, yield: 250 MPa}}\n"
+      "sections: {bar: {shape: solid_rectangle, width: 10, height: 10, material: light}}\n"
+      "nodes: {1: [0, 0, 0], 2: [100, 0, 0], 3: [300, 0, 0]}\n"
+      "elements:\n"
+      "  - {id: 4, type: beam, nodes: [1, 2], section: bar}\n"
+      "  - {id: 5, type: beam, nodes: [2, 3], section: bar}\n"
+      "  - {type: mass, node: 3, mass: 1 kg}\n"
+      "fixed: [{nodes: [1], dofs: all}]\n"
+      "control: {end_time: 2 ms}\n",
+      "tiny_step_wave");
+  EXPECT_NE(wave.find("beam element 4"), std::string::npos) << wave;
+}
+
 }  // namespace
 }  // namespace macrocrash

@@ -978,9 +978,11 @@ double Simulation::choose_step(double margin, std::vector<ElementStep>* per_elem
   double wave = std::numeric_limits<double>::infinity();
   for (const double w : wave_steps_) wave = std::min(wave, w);
   double dt = margin * stable_step(per_element, wave / margin);
+  std::optional<std::size_t> wave_group;
   for (std::size_t k = 0; k < groups_.size(); ++k)
     if (wave_steps_[k] < dt) {
       dt = wave_steps_[k];
+      wave_group = k;
       step_limited_by_ =
           fmt::format("the wave transit of the {} elements", groups_[k]->type_name());
     }
@@ -1014,12 +1016,25 @@ double Simulation::choose_step(double margin, std::vector<ElementStep>* per_elem
   // the run too: nothing physical in a crash model steps that finely, and such a run never
   // ends (a density of 1e-300 kg/mm^3 was accepted and stepped at 1.7e-149 ms).
   constexpr double kSmallestStep = 1e-7;  // ms
-  if (const double floor = control_.min_dt.value_or(kSmallestStep); dt < floor)
+  if (const double floor = control_.min_dt.value_or(kSmallestStep); dt < floor) {
+    // Named by what sets it, or the model has no culprit to fix (a spring on a tiny mass); a
+    // group's wave transit by its shortest element's.
+    std::string by = step_limited_by_;
+    if (wave_group && step_limited_by_.starts_with("the wave transit")) {
+      const ElementGroup& g = *groups_[*wave_group];
+      std::size_t fastest = 0;
+      for (std::size_t i = 1; i < g.size(); ++i)
+        if (g.element_wave_step(i) < g.element_wave_step(fastest)) fastest = i;
+      if (g.size() > 0 && std::isfinite(g.element_wave_step(fastest)))
+        by = fmt::format("the wave transit of {} element {}", g.type_name(), g.ids[fastest]);
+    }
     throw UnstableRun{fmt::format(
-        "the stable time step {:.4g} ms is below {} = {:.4g} ms: the run would be unstable or "
+        "the stable time step {:.4g} ms{} is below {} = {:.4g} ms: the run would be unstable or "
         "too long",
-        dt, control_.min_dt ? "control.min_dt" : "the smallest step a run takes (control.min_dt)",
+        dt, by.empty() ? "" : " (set by " + by + ")",
+        control_.min_dt ? "control.min_dt" : "the smallest step a run takes (control.min_dt)",
         floor)};
+  }
   return dt;
 }
 
