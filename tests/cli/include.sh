@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # `include:` in model files: the same model in one file and split into a structure file and a
 # load-case file that includes it runs to the same history, bit for bit; an error in the
-# included file names that file, its line and its key; a key given in both files, a missing
-# included file and an included file that includes another are refused at the including
-# file's line; every refusal is one line, exit code 2, nothing written.
+# included file names that file, its line and its key (an empty key too); a key given in both
+# files, a missing included file, a directory, the file itself and an included file that
+# includes another are refused at the including file's line; every refusal is one line, exit
+# code 2, nothing written.
 # usage: include.sh MACROCRASH_BINARY
 set -u
 . "$(dirname "$0")/lib.sh"
@@ -70,5 +71,14 @@ refused "include: parts/bar.yaml
 control: {end_time: 1 ms}" parts/bar.yaml "sections.bar.width" error_in_included_file parts/bar.yaml "$(sed 's/width: 10 mm/width: -10 mm/' "$WORK/cases/parts/bar.yaml")"
 refused "include: parts/bar.yaml
 control: {end_time: 1 ms}" parts/bar.yaml "include: an included file cannot include another" nested_include parts/bar.yaml "include: other.yaml
+$(cat "$WORK/cases/parts/bar.yaml")"
+refused "include: model.yaml
+control: {end_time: 1 ms}" model.yaml "include: a file cannot include itself" self_include
+refused "include: parts
+control: {end_time: 1 ms}" model.yaml "include: 'parts' is a directory, not a file" directory_include
+# An empty key of the included file, at its line there (not the next line's, as "a map").
+refused "include: parts/bar.yaml
+control: {end_time: 1 ms}" parts/bar.yaml "parts/bar.yaml:1:1: output: expected a map, got nothing" \
+  empty_key_in_included_file parts/bar.yaml "output:
 $(cat "$WORK/cases/parts/bar.yaml")"
 finish

@@ -242,7 +242,7 @@ TEST(BodyContact, ASkinBetweenABodyAndALightNodeStepsOnBothMasses) {
   auto model = [](bool skin) {
     return testing::model_from(
         std::string(
-            "materials: {soft: {E: 0.001 GPa, nu: 0.3, density: 1 kg/m^3, yield: 250 MPa}}\n"
+            "materials: {soft: {E: 0.001 GPa, nu: 0.3, density: 1 kg/m^3, yield: 0.5 MPa}}\n"
             "sections: {rod: {shape: solid_circle, diameter: 10, material: soft}}\n"
             "nodes: {1: [0, 0, 0], 2: [0, 1000, 0], 3: [-55, 0, 0], 4: [100, 0, 0]}\n"
             "elements:\n"
@@ -624,7 +624,7 @@ TEST(BodyContact, ANodeOfAnotherBodyCountsInTheSkinsStepWithThatBodysMass) {
   // 0.9 x 2 / omega = 0.0180 ms whatever the rest adds. The body's node was left out (only free
   // nodes counted) and the bar's wave transit set the step, 0.068 ms.
   const auto m = testing::model_from(
-      "materials: {soft: {E: 0.001 GPa, nu: 0.3, density: 1 kg/m^3, yield: 250 MPa}}\n"
+      "materials: {soft: {E: 0.001 GPa, nu: 0.3, density: 1 kg/m^3, yield: 0.5 MPa}}\n"
       "sections: {bar: {shape: solid_rectangle, width: 2, height: 2, material: soft}}\n"
       "nodes: {1: [0, 0, 0], 2: [100, 0, 0], 10: [-46, 0, 0], 11: [-56, 0, 0]}\n"
       "elements:\n"

@@ -25,7 +25,27 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string scalar_text(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
   return n.IsScalar() ? n.Scalar() : std::string(n.IsSequence() ? "a list" : "a map");
+}
+
+// Finds `value` under `node`: the mark of the key it stands under (for a list's item, the key
+// of the list). A budget of nodes visited bounds the walk through aliases (an alias bomb).
+std::optional<YAML::Mark> find_key_mark(const YAML::Node& node, const YAML::Node& value,
+                                        const std::optional<YAML::Mark>& enclosing, long& budget) {
+  if (--budget < 0) return std::nullopt;
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if (kv.first.is(value) || kv.second.is(value)) return kv.first.Mark();
+      if (auto m = find_key_mark(kv.second, value, kv.first.Mark(), budget)) return m;
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) {
+      if (item.is(value)) return enclosing ? *enclosing : item.Mark();
+      if (auto m = find_key_mark(item, value, enclosing, budget)) return m;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -83,13 +103,25 @@ const std::string& Reader::file_of(const std::string& key) const {
   return it == file_of_.end() ? file_ : it->second;
 }
 
+std::optional<YAML::Mark> Reader::key_mark_of(const YAML::Node& value) const {
+  long budget = 1000000;
+  for (const YAML::Node& d : documents_)
+    if (auto m = find_key_mark(d, value, std::nullopt, budget)) return m;
+  return std::nullopt;
+}
+
 void Reader::fail(const YAML::Node& at, const std::string& key, const std::string& message) const {
   // A node made by the program (the map an include merges) has no place in a file: the file's
   // start names it then.
   int line = 1, col = 1;
-  if (at.IsDefined() && at.Mark().line >= 0) {
-    line = at.Mark().line + 1;
-    col = at.Mark().column + 1;
+  YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
+  // An empty value's mark is that of whatever follows it (the next line, past the file's end):
+  // its key's is where the user wrote it.
+  if (at.IsDefined() && at.IsNull())
+    if (const auto k = key_mark_of(at)) mark = *k;
+  if (mark.line >= 0) {
+    line = mark.line + 1;
+    col = mark.column + 1;
   }
   throw InputError{file_of(key), line, col, key, message};
 }
@@ -105,6 +137,15 @@ void Reader::reject_duplicate_keys(const YAML::Node& node, const std::string& ke
   }
 }
 
+void Reader::reject_merge_key(const YAML::Node& map, const std::string& key) const {
+  // yaml-cpp keeps a merge key as a key of its own: it would merge nothing.
+  for (const auto& kv : map)
+    if (kv.first.IsScalar() && kv.first.Scalar() == "<<")
+      fail(kv.first, key.empty() ? "<<" : key + ".<<",
+           "merge keys ('<<') are not supported: write the keys out (anchors and aliases of "
+           "whole values work)");
+}
+
 void Reader::expect_map(const YAML::Node& node, const std::string& key,
                         const std::vector<std::string_view>& allowed) const {
   if (!node.IsMap()) fail(node, key, "expected a map, got " + scalar_text(node));
@@ -113,6 +154,7 @@ void Reader::expect_map(const YAML::Node& node, const std::string& key,
   for (const auto& kv : node) {
     const std::string k = kv.first.Scalar();
     if (std::find(names.begin(), names.end(), k) != names.end()) continue;
+    reject_merge_key(node, key);
     const std::string hint = closest(k, names);
     std::string msg = "unknown key";
     if (!hint.empty()) msg += " (did you mean '" + hint + "'?)";
@@ -123,8 +165,11 @@ void Reader::expect_map(const YAML::Node& node, const std::string& key,
 const YAML::Node Reader::require(const YAML::Node& map, const std::string& parent,
                                  const std::string& key) const {
   const YAML::Node n = map[key];
-  if (!n.IsDefined() || n.IsNull())
-    fail(map, parent.empty() ? key : parent + "." + key, "required key is missing");
+  const std::string path = parent.empty() ? key : parent + "." + key;
+  if (!n.IsDefined() && map.IsMap()) reject_merge_key(map, parent);  // the key may be in it
+  if (!n.IsDefined()) fail(map, path, "required key is missing");
+  // `control:` with nothing after it is there, but empty: said so at the key.
+  if (n.IsNull()) fail(n, path, "has no value");
   return n;
 }
 
@@ -154,7 +199,9 @@ std::optional<double> Reader::optional_positive(const YAML::Node& map, const std
                                                 const std::string& key, units::Dimension dim,
                                                 double upper_bound) const {
   const YAML::Node n = map[key];
-  if (!n.IsDefined() || n.IsNull()) return std::nullopt;
+  if (!n.IsDefined()) return std::nullopt;
+  // An empty value is no default: the user meant to give one.
+  if (n.IsNull()) fail(n, parent + "." + key, "has no value (leave the key out for the default)");
   return positive(n, parent + "." + key, dim, upper_bound);
 }
 
@@ -164,6 +211,17 @@ int Reader::integer(const YAML::Node& node, const std::string& key, int lo, int 
   if (v < lo || v > hi)
     fail(node, key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
   return int(v);
+}
+
+double Reader::ratio(const YAML::Node& node, const std::string& key) const {
+  const double v = quantity(node, key, units::kDimensionless);
+  try {
+    if (units::parse_quantity(node.Scalar()).dimension_given)
+      fail(node, key, "is a ratio, a number without a unit, got '" + node.Scalar() + "'");
+  } catch (const units::UnitError& e) {
+    fail(node, key, e.message);
+  }
+  return v;
 }
 
 bool Reader::boolean(const YAML::Node& node, const std::string& key) const {

@@ -33,6 +33,8 @@ class Reader {
   }
   // The file that holds a key path (`sections.rail.width`, `members[3]`).
   const std::string& file_of(const std::string& key) const;
+  // A document read (a file's top-level map): an empty value there is reported at its key.
+  void add_document(const YAML::Node& root) { documents_.push_back(root); }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
                          const std::string& message) const;
@@ -41,6 +43,7 @@ class Reader {
   void expect_map(const YAML::Node& node, const std::string& key,
                   const std::vector<std::string_view>& allowed) const;
   void reject_duplicate_keys(const YAML::Node& map, const std::string& key) const;
+  void reject_merge_key(const YAML::Node& map, const std::string& key) const;
   const YAML::Node require(const YAML::Node& map, const std::string& parent,
                            const std::string& key) const;
 
@@ -51,12 +54,19 @@ class Reader {
                                           const std::string& key, units::Dimension dim,
                                           double upper_bound) const;
   int integer(const YAML::Node& node, const std::string& key, int lo, int hi) const;
+  // A ratio (Poisson's, friction, a strain): a number with no unit, an angle's included
+  // (`nu: 0.3 rad` was taken as 0.3).
+  double ratio(const YAML::Node& node, const std::string& key) const;
   bool boolean(const YAML::Node& node, const std::string& key) const;
   std::string string(const YAML::Node& node, const std::string& key) const;
 
  private:
+  // Where a null value's key stands in the documents (its own mark is the token after it).
+  std::optional<YAML::Mark> key_mark_of(const YAML::Node& value) const;
+
   std::string file_;
   std::map<std::string, std::string> file_of_;
+  std::vector<YAML::Node> documents_;
 };
 
 }  // namespace macrocrash::yaml_input

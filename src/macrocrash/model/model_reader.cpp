@@ -34,6 +34,7 @@ class ModelReader {
  public:
   ModelReader(const std::string& path) : in_(path), root_(yaml_input::load_file(path)) {
     model_.file = path;
+    in_.add_document(root_);
     read_include(path);
   }
 
@@ -49,10 +50,17 @@ class ModelReader {
     const std::filesystem::path included =
         std::filesystem::path(path).parent_path() / std::filesystem::path(name);
     std::error_code ec;
+    if (std::filesystem::is_directory(included, ec))
+      in_.fail(inc, "include", "'" + included.string() + "' is a directory, not a file");
     if (!std::filesystem::is_regular_file(included, ec))
       in_.fail(inc, "include", "no file '" + included.string() + "'");
+    // Else every key of the file came out "also given in the included file".
+    if (std::filesystem::equivalent(path, included, ec))
+      in_.fail(inc, "include", "a file cannot include itself");
     const YAML::Node base = yaml_input::load_file(included.string());
     yaml_input::Reader base_in(included.string());
+    base_in.add_document(base);
+    in_.add_document(base);
     // Both files' keys are checked where they stand: the merged map has no place in either.
     in_.expect_map(root_, "", kTopLevelKeys);
     base_in.expect_map(base, "", kTopLevelKeys);
@@ -131,6 +139,23 @@ class ModelReader {
       in_.fail(n, key,
                fmt::format("'{}' is implausibly large (above {:g} {})", n.Scalar(),
                            plausible_bound(d), u::internal_unit_name(d)));
+  }
+
+  // A time curve scales a value: what it reaches is bounded as the value itself is (a 0.01 kN
+  // load times a factor of 1e12 was 1e10 kN; 1e300 overflowed mid-run, exit 3 with no culprit).
+  // Refused at the curve's largest factor.
+  void check_scaled(const Curve& c, const YAML::Node& n, const std::string& key, const Vec3& value,
+                    u::Dimension d) const {
+    std::size_t at = 0;
+    for (std::size_t i = 1; i < c.y.size(); ++i)
+      if (std::abs(c.y[i]) > std::abs(c.y[at])) at = i;
+    const double given = value.cwiseAbs().maxCoeff(), largest = given * std::abs(c.y[at]);
+    const std::string unit = u::internal_unit_name(d);
+    if (largest > plausible_bound(d))
+      in_.fail(
+          n[at][1], key,
+          fmt::format("factor {:g} times {:g} {} is {:g} {}: implausibly large (above {:g} {})",
+                      c.y[at], given, unit, largest, unit, plausible_bound(d), unit));
   }
 
   static double plausible_bound(u::Dimension d) {
@@ -226,7 +251,7 @@ class ModelReader {
       const std::string name = kv.first.Scalar(), key = "materials." + name;
       auto mat = section::read_material_map(in_, kv.second, key, {"nu", "hardening_modulus"});
       if (const YAML::Node nu = kv.second["nu"]) {
-        mat.nu = in_.quantity(nu, key + ".nu", u::kDimensionless);
+        mat.nu = in_.ratio(nu, key + ".nu");
         if (!(mat.nu > -1 && mat.nu < 0.5))
           in_.fail(nu, key + ".nu", "must lie between -1 and 0.5");
       }
@@ -250,8 +275,15 @@ class ModelReader {
       const YAML::Node s = kv.second;
       if (!s.IsMap()) in_.fail(s, key, "expected a map");
       const std::string shape = in_.string(in_.require(s, key, "shape"), key + ".shape");
+      // As thin walls (section_reader.cpp): a solid thinner than a micrometre is a unit
+      // mistake, and its stiffness and step vanish (1e-200 mm wide was accepted).
       auto length = [&](const char* k, double hi) {
-        return in_.positive(in_.require(s, key, k), key + "." + k, u::kLength, hi);
+        const YAML::Node n = in_.require(s, key, k);
+        const double v = in_.positive(n, key + "." + k, u::kLength, hi);
+        if (v < 1e-3)
+          in_.fail(n, key + "." + k,
+                   fmt::format("'{}' is implausibly small (below 0.001 mm)", n.Scalar()));
+        return v;
       };
       BeamSection b;
       if (shape == "solid_rectangle") {
@@ -607,8 +639,16 @@ class ModelReader {
       I(1, 2) = I(2, 1) = v[4];
       I(2, 0) = I(0, 2) = v[5];
     }
-    if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues().minCoeff() < 0)
-      in_.fail(n, key, "is not positive semi-definite");
+    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+    if (p.minCoeff() < 0) in_.fail(n, key, "is not positive semi-definite");
+    // Of any mass: each principal moment is at most the sum of the other two (equal for a flat
+    // plate), as I1 + I2 - I3 = 2 * integral of m z^2 >= 0. Rounding of given values allowed.
+    for (int a = 0; a < 3; ++a)
+      if (p[a] > (p.sum() - p[a]) * (1 + 1e-6) + 1e-12 * p.sum())
+        in_.fail(n, key,
+                 fmt::format("no mass has these moments of inertia: the principal moment {:.6g} "
+                             "exceeds the sum of the other two ({:.6g} + {:.6g})",
+                             p[a], p[(a + 1) % 3], p[(a + 2) % 3]));
     return I;
   }
 
@@ -692,8 +732,11 @@ class ModelReader {
       if (l["ramp"] && l["curve"])
         in_.fail(l["curve"], key + ".curve", "give 'ramp' or 'curve', not both");
       if (l["ramp"]) ld.ramp = in_.positive(l["ramp"], key + ".ramp", u::kTime, 1e9);
-      if (l["curve"])
+      if (l["curve"]) {
         ld.curve = curve(l["curve"], key + ".curve", u::kTime, u::kDimensionless, true);
+        if (l["force"]) check_scaled(ld.curve, l["curve"], key + ".curve", ld.force, u::kForce);
+        if (l["moment"]) check_scaled(ld.curve, l["curve"], key + ".curve", ld.moment, u::kMoment);
+      }
       ld.source = source(l, key);
       model_.loads.push_back(ld);
     }
@@ -715,15 +758,27 @@ class ModelReader {
           in_.fail(v, key + "." + k, "expected three values (null leaves a component free)");
         for (int c = 0; c < 3; ++c)
           if (!v[c].IsNull() &&
-              !(v[c].IsScalar() && (v[c].Scalar() == "free" || v[c].Scalar() == "~")))
-            pr.velocity[std::size_t(first + c)] = in_.quantity(v[c], key + "." + k, d);
+              !(v[c].IsScalar() && (v[c].Scalar() == "free" || v[c].Scalar() == "~"))) {
+            const double x = in_.quantity(v[c], key + "." + k, d);
+            check_plausible(x, v[c], key + "." + k, d);
+            pr.velocity[std::size_t(first + c)] = x;
+          }
       };
       components("velocity", 0, u::kVelocity);
       components("angular", 3, u::kAngularVelocity);
       if (!p["velocity"] && !p["angular"])
         in_.fail(p, key, "a prescribed motion needs a 'velocity' or an 'angular' velocity");
-      if (p["curve"])
+      if (p["curve"]) {
         pr.curve = curve(p["curve"], key + ".curve", u::kTime, u::kDimensionless, true);
+        for (const auto& [k, first, d] : {std::tuple{"velocity", 0, u::kVelocity},
+                                          std::tuple{"angular", 3, u::kAngularVelocity}}) {
+          if (!p[k]) continue;
+          Vec3 v = Vec3::Zero();
+          for (int c = 0; c < 3; ++c)
+            if (const auto& x = pr.velocity[std::size_t(first + c)]) v[c] = *x;
+          check_scaled(pr.curve, p["curve"], key + ".curve", v, d);
+        }
+      }
       pr.source = source(p, key);
       model_.prescribed.push_back(pr);
     }
@@ -763,7 +818,7 @@ class ModelReader {
       wl.normal = direction(in_.require(w, key, "normal"), key + ".normal");
       if (w["velocity"]) wl.velocity = vec3(w["velocity"], key + ".velocity", u::kVelocity);
       if (const YAML::Node f = w["friction"]) {
-        wl.friction = in_.quantity(f, key + ".friction", u::kDimensionless);
+        wl.friction = in_.ratio(f, key + ".friction");
         if (wl.friction < 0 || wl.friction > 10)
           in_.fail(f, key + ".friction", "must lie between 0 and 10");
       }
@@ -961,7 +1016,7 @@ class ModelReader {
                              "): the block stands on its backing");
             }
           if (const YAML::Node f = bk["friction"]) {
-            br.backing.friction = in_.quantity(f, bkey + ".friction", u::kDimensionless);
+            br.backing.friction = in_.ratio(f, bkey + ".friction");
             if (br.backing.friction < 0 || br.backing.friction > 10)
               in_.fail(f, bkey + ".friction", "must lie between 0 and 10");
           }
@@ -1007,7 +1062,7 @@ class ModelReader {
                                     u::kStress, 1e3);
     l.modulus = in_.positive(in_.require(b, key, "modulus"), key + ".modulus", u::kStress, 1e4);
     const YAML::Node d = in_.require(b, key, "densification_strain");
-    l.densification_strain = in_.quantity(d, key + ".densification_strain", u::kDimensionless);
+    l.densification_strain = in_.ratio(d, key + ".densification_strain");
     const double elastic = l.plateau_stress / l.modulus;
     if (!(l.densification_strain > elastic && l.densification_strain <= 1))
       in_.fail(d, key + ".densification_strain",
@@ -1034,7 +1089,7 @@ class ModelReader {
     k.end_time =
         in_.positive(in_.require(c, "control", "end_time"), "control.end_time", u::kTime, 1e7);
     if (const YAML::Node s = c["dt_scale"]) {
-      k.dt_scale = in_.quantity(s, "control.dt_scale", u::kDimensionless);
+      k.dt_scale = in_.ratio(s, "control.dt_scale");
       if (!(k.dt_scale > 0 && k.dt_scale <= 1))
         in_.fail(s, "control.dt_scale", "must lie in (0, 1]");
     }
@@ -1046,11 +1101,19 @@ class ModelReader {
     k.min_dt = in_.optional_positive(c, "control", "min_dt", u::kTime, 1e6);
     if (k.max_dt && k.min_dt && *k.min_dt > *k.max_dt)
       in_.fail(c["min_dt"], "control.min_dt", "is larger than max_dt");
+    // A step below it stops the run (solver: choose_step); a max_dt there could only stop it
+    // before its first step.
+    constexpr double kSmallestStep = 1e-7;  // ms
+    if (k.max_dt && !k.min_dt && *k.max_dt < kSmallestStep)
+      in_.fail(c["max_dt"], "control.max_dt",
+               fmt::format("is below the smallest step a run takes, {:g} ms (control.min_dt "
+                           "lowers that)",
+                           kSmallestStep));
     if (const YAML::Node r = c["rotational_mass_scaling"])
       k.rotational_mass_scaling = in_.boolean(r, "control.rotational_mass_scaling");
     k.mass_scaling_dt = in_.optional_positive(c, "control", "mass_scaling_dt", u::kTime, 1e3);
     if (const YAML::Node l = c["energy_error_limit"]) {
-      k.energy_error_limit = in_.quantity(l, "control.energy_error_limit", u::kDimensionless);
+      k.energy_error_limit = in_.ratio(l, "control.energy_error_limit");
       if (!(k.energy_error_limit > 0 && k.energy_error_limit <= 0.5))
         in_.fail(l, "control.energy_error_limit", "must lie in (0, 0.5] (a fraction: 0.01 is 1 %)");
     }
@@ -1212,9 +1275,11 @@ class ModelReader {
         MemberInfo* member = nullptr;
         ElementSpec* element = nullptr;
         Vec3 direction = Vec3::Zero();
+        double length = 0;  // end to end, mm
         bool on_chord = true;
       };
       std::vector<Leg> resolved;
+      double largest_section = 0;  // mm, the widest section among the legs
       for (std::size_t k = 0; k < legs.size(); ++k) {
         const YAML::Node l = legs[k];
         Leg leg;
@@ -1242,7 +1307,34 @@ class ModelReader {
         leg.end_node = ends[std::size_t(leg.at_core)];
         leg.element = element_with_id(leg.at_core == 0 ? chain.front() : chain.back());
         leg.direction = (leg.at_core == 0 ? b : a).normalized();
+        leg.length = (b - a).norm();
+        // One end joins one core: a second joint on the same end would move it again and
+        // silently drop the first joint's offset.
+        if (const auto [it, added] = joined_ends_.emplace(leg.element->id, leg.at_core); !added)
+          in_.fail(l, key + ".legs",
+                   fmt::format("element {}: its end at the core is already a leg of another joint",
+                               leg.id));
+        for (const int si : {leg.element->section, leg.element->section_end})
+          if (si >= 0)
+            largest_section =
+                std::max(largest_section, section_extent(model_.sections[std::size_t(si)]));
         resolved.push_back(leg);
+      }
+      // A rigid core stands for the material where the members meet: its legs begin at its
+      // faces, within about a section's size of the core node (the examples' legs: up to one
+      // section width), or a short way along a slender leg (a 10 mm bar 30 mm off a cast
+      // node). Beyond twice the widest leg's section and a quarter of the leg's own length, the
+      // leg would ride rigidly on the core over a lever the structure does not have (a leg 5 m
+      // off the core was taken as a 5 m rigid arm).
+      for (const Leg& leg : resolved) {
+        const double gap = (model_.nodes.at(leg.end_node) - xc).norm();
+        const double reach = std::max(2 * largest_section, 0.25 * leg.length);
+        if (gap > reach)
+          in_.fail(leg.node, key + ".legs",
+                   fmt::format("element {} begins {:.4g} mm from the core node {} (at node {}): a "
+                               "leg must begin near the core, within {:.4g} mm (twice the widest "
+                               "section of the joint's legs, or a quarter of the leg's length)",
+                               leg.id, gap, joint.core, leg.end_node, reach));
       }
       // A deformable core: the through-member is the pair of legs that leave the core in
       // opposite directions; every other leg is a branch on its face.
@@ -1332,8 +1424,18 @@ class ModelReader {
     return "";
   }
 
+  // The largest extent of a section's outline (its diagonal for a box), mm.
+  static double section_extent(const BeamSection& b) {
+    double r = 0;
+    for (const auto& p : b.outline) r = std::max(r, std::hypot(p[0], p[1]));
+    // A generic section has no outline: the diameter of a solid circle of its area.
+    return r > 0 ? 2 * r : 2 * std::sqrt(b.area / 3.141592653589793);
+  }
+
   Reader in_;
   YAML::Node root_;
+  // Ends (element id, end) already joined to a core.
+  std::set<std::pair<int, int>> joined_ends_;
   Model model_;
   // History column name -> the name that took it, per kind (walls with the barriers' backings).
   std::map<std::string, std::string> wall_columns_, barrier_columns_, body_columns_, part_columns_;

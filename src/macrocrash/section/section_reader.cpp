@@ -14,12 +14,13 @@ namespace {
 using yaml_input::Reader;
 namespace u = macrocrash::units;
 
-constexpr double kMaxDimension = 10000;  // mm: a 10 m section is surely a unit mistake
-constexpr double kMaxThickness = 100;    // mm
-constexpr double kThinnestWall = 1e-3;   // mm
-constexpr double kMaxStress = 5;         // GPa
-constexpr double kMaxModulus = 1000;     // GPa
-constexpr double kMaxDensity = 25e-6;    // kg/mm^3 (25 g/cm^3)
+constexpr double kMaxDimension = 10000;   // mm: a 10 m section is surely a unit mistake
+constexpr double kMaxThickness = 100;     // mm
+constexpr double kThinnestWall = 1e-3;    // mm
+constexpr double kMaxStress = 5;          // GPa
+constexpr double kMaxModulus = 1000;      // GPa
+constexpr double kSoftestModulus = 1e-3;  // GPa (1 MPa: rubber)
+constexpr double kMaxDensity = 25e-6;     // kg/mm^3 (25 g/cm^3)
 
 using Keys = std::vector<std::string_view>;
 Keys with(Keys base, const Keys& extra) {
@@ -217,25 +218,53 @@ material::Material read_material_map(const Reader& in, const YAML::Node& m, cons
                      Keys(extra)));
   material::Material mat;
   mat.E = in.positive(in.require(m, key, "E"), key + ".E", u::kStress, kMaxModulus);
+  // Softer than rubber is no solid a beam stands for (E = 1e-300 GPa ran into a step of 0).
+  if (mat.E < kSoftestModulus)
+    in.fail(m["E"], key + ".E",
+            fmt::format("'{}' is implausibly small (below {:g} GPa, softer than rubber)",
+                        m["E"].Scalar(), kSoftestModulus));
   mat.density =
       in.positive(in.require(m, key, "density"), key + ".density", u::kDensity, kMaxDensity);
   mat.yield = in.positive(in.require(m, key, "yield"), key + ".yield", u::kStress, kMaxStress);
+  // A yield strain above 1 is no metal, nor any solid: E or yield is in the wrong unit.
+  if (mat.yield > mat.E)
+    in.fail(m["yield"], key + ".yield",
+            fmt::format("{:g} MPa is above E ({:g} MPa): a yield strain above 1 (is a unit wrong?)",
+                        mat.yield * 1e3, mat.E * 1e3));
   mat.ultimate = in.optional_positive(m, key, "ultimate", u::kStress, kMaxStress);
   if (mat.ultimate && *mat.ultimate < mat.yield)
     in.fail(m["ultimate"], key + ".ultimate", "must not be below the yield stress");
   if (const YAML::Node n = m["hardening_exponent"]) {
-    const double v = in.quantity(n, key + ".hardening_exponent", u::kDimensionless);
+    const double v = in.ratio(n, key + ".hardening_exponent");
     if (!(v > 0 && v < 1)) in.fail(n, key + ".hardening_exponent", "must lie between 0 and 1");
+    // The Hollomon law is fitted at necking, to the ultimate strength: alone it was ignored.
+    if (!mat.ultimate)
+      in.fail(n, key + ".hardening_exponent",
+              "needs 'ultimate' (the Hollomon law sigma = K eps^n is fitted to it at necking)");
     mat.hardening_exponent = v;
   }
   mat.flow_stress = in.optional_positive(m, key, "flow_stress", u::kStress, kMaxStress);
   if (const YAML::Node c = m["curve"]) {
+    // Each gives the hardening on its own and the curve was taken over the others (over it,
+    // flow_stress), silently: the material would not be the one the user reads in the file.
+    for (const char* other : {"ultimate", "hardening_exponent"})
+      if (m[other])
+        in.fail(m[other], key + "." + other,
+                fmt::format("'curve' and '{}' both give the hardening, and with a curve '{}' "
+                            "is ignored: keep the curve, or drop it for 'ultimate' with "
+                            "'hardening_exponent' (the Hollomon law)",
+                            other, other));
+    if (m["flow_stress"])
+      in.fail(m["flow_stress"], key + ".flow_stress",
+              "'flow_stress' and 'curve' conflict: the given flow stress replaces the one the "
+              "curve gives, which is then ignored; keep 'flow_stress' to set it, or the curve to "
+              "have it derived");
     if (!c.IsSequence() || c.size() == 0)
       in.fail(c, key + ".curve", "expected a list of [plastic strain, true stress]");
     for (const auto& p : c) {
       if (!p.IsSequence() || p.size() != 2)
         in.fail(p, key + ".curve", "expected [plastic strain, true stress]");
-      const double eps = in.quantity(p[0], key + ".curve", u::kDimensionless);
+      const double eps = in.ratio(p[0], key + ".curve");
       const double sig = in.positive(p[1], key + ".curve", u::kStress, kMaxStress);
       if (eps < 0) in.fail(p[0], key + ".curve", "plastic strain must not be negative");
       if (!mat.curve.empty() && eps <= mat.curve.back().first)
@@ -254,8 +283,9 @@ material::Material read_material_map(const Reader& in, const YAML::Node& m, cons
     material::CowperSymonds cs;
     cs.D = in.positive(in.require(r, key + ".strain_rate", "D"), key + ".strain_rate.D", u::kRate,
                        1e12);
-    cs.q = in.positive(in.require(r, key + ".strain_rate", "q"), key + ".strain_rate.q",
-                       u::kDimensionless, 100);
+    const YAML::Node qn = in.require(r, key + ".strain_rate", "q");
+    (void)in.ratio(qn, key + ".strain_rate.q");  // no unit, angles included
+    cs.q = in.positive(qn, key + ".strain_rate.q", u::kDimensionless, 100);
     // 1/q is a power of the strain rate: q = 1e-300 overflowed the rate factor to inf.
     if (cs.q < 0.1)
       in.fail(r["q"], key + ".strain_rate.q", "is implausibly small (below 0.1; metals: 1-12)");

@@ -1,0 +1,13 @@
+# A 0.01 kN load times a curve factor of 1e12 is 1e10 kN, beyond the bound on loads given directly.
+materials:
+  steel: {E: 210 GPa, density: 7850 kg/m^3, yield: 250 MPa}
+sections:
+  bar: {shape: solid_rectangle, width: 10 mm, height: 10 mm, material: steel}
+nodes: {1: [0, 0, 0], 2: [100, 0, 0]}
+members:
+  - {nodes: [1, 2], type: beam, section: bar, elements: 4}
+elements:
+  - {type: mass, node: 2, mass: 1 kg}
+fixed: [{nodes: [1], dofs: all}]
+loads: [{node: 2, force: [0, -0.01 kN, 0], curve: [[0, 0], [1, 1e12]]}]
+control: {end_time: 1 ms}

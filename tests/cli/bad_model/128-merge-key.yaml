@@ -1,0 +1,10 @@
+# A YAML merge key: yaml-cpp keeps '<<' as a key of its own, so it merges nothing.
+materials:
+  steel: &steel {E: 210 GPa, density: 7850 kg/m^3, yield: 250 MPa}
+  steel2:
+    <<: *steel
+sections:
+  bar: {shape: solid_rectangle, width: 10 mm, height: 10 mm, material: steel2}
+nodes: {1: [0, 0, 0], 2: [100, 0, 0]}
+elements: [{type: beam, nodes: [1, 2], section: bar}]
+control: {end_time: 1 ms}
