@@ -914,6 +914,13 @@ class ModelReader {
     for (std::size_t k = 1; k < bc.crush.y.size(); ++k)
       if (!(bc.crush.y[k] > 0))
         in_.fail(cr, key + ".crush", "forces must be positive beyond the first point");
+    // Beyond its last point the curve goes on with its last slope: falling, it reached zero a
+    // little deeper and the body sank through its own skin (a sphere at 5 m/s on a curve
+    // ending [1, 50], [2, 30] went 100 mm in, until its node met the floor at 9,655 kN).
+    if (const std::size_t n = bc.crush.y.size(); n >= 2 && bc.crush.y[n - 1] < bc.crush.y[n - 2])
+      in_.fail(cr[n - 1], key + ".crush",
+               "must not fall at its last point: beyond it the curve goes on with its last "
+               "slope, and a falling one reaches no force (end it on a flat or rising piece)");
     bc.stiffness = bc.crush.max_abs_slope();
     if (const YAML::Node k = c["stiffness"]) {
       bc.stiffness = in_.positive(k, key + ".stiffness", u::kStiffness, 1e9);

@@ -851,6 +851,33 @@ void Simulation::assemble(const model::Model& m) {
 
   assemble_barriers(m, n_user);
   assemble_body_contacts(m);
+  // A rigid body held along a moving wall's normal, as a held node above: the wall would
+  // reach the body's nodes or sweep through its skin with nothing able to give way (a body
+  // with `fixed: all` met by a wall at 1 m/s crushed its skin, then stopped the run with a
+  // work that was not finite when the wall reached its node).
+  for (std::size_t r = 0; r < rigid_.size(); ++r) {
+    const std::uint8_t held = fixed_[rigid_[r].master] & 7;
+    if (held == 0) continue;
+    for (const Wall& wall : walls_) {
+      const model::Wall& w = wall.spec;
+      if (w.velocity.dot(w.normal) == 0) continue;
+      Vec3 n_free = w.normal;
+      for (int d = 0; d < 3; ++d)
+        if (held >> d & 1) n_free[d] = 0;
+      if (n_free.squaredNorm() >= 1e-12) continue;
+      bool meets = false;
+      for (const std::size_t node : rigid_[r].slaves) meets = meets || wall.applies[node];
+      for (const BodySkin& skin : skins_)
+        meets = meets || (skin.body == r && skin.meets_wall[std::size_t(&wall - walls_.data())]);
+      if (!meets) continue;
+      const model::RigidBody& rb = m.rigid_bodies[r];
+      throw error_at(rb.source,
+                     fmt::format("rigid body '{}' cannot move along the normal of wall '{}' (its "
+                                 "translations there are fixed) but the wall moves: free the "
+                                 "body along it or leave its nodes out of the wall's nodes",
+                                 rb.name, w.name));
+    }
+  }
 
   // A rigid body turns by its inertia. About an axis without any, a moment would spin it
   // infinitely fast (a node is refused the same way above): so nothing may be able to apply
@@ -862,6 +889,22 @@ void Simulation::assemble(const model::Model& m) {
     const Mat3& P = nodes_.R[b.master];
     double extent = 0;
     for (const Vec3& o : b.offsets) extent = std::max(extent, o.norm());
+    // A contact box or sphere presses the body wherever it is met, off its centre: it can
+    // turn it about any free axis (a one-node body with a box skin and no inertia landed on a
+    // corner and the corner's moment was dropped; a sphere with friction never rolled).
+    if (const model::RigidBody& rb = m.rigid_bodies[r]; rb.contact) {
+      for (int axis = 0; axis < 3; ++axis)
+        if (J[axis] == 0)
+          throw error_at(
+              rb.source,
+              fmt::format("rigid body '{}' has no rotational inertia {}, but its "
+                          "contact {} can turn it: give it an 'inertia: [Ixx, Iyy, "
+                          "Izz]'",
+                          rb.name,
+                          J.maxCoeff() == 0 ? std::string("at all")
+                                            : fmt::format("about {}", vec_text(P.col(axis))),
+                          rb.contact->sphere ? "sphere" : "box"));
+    }
     for (std::size_t j = 0; j < b.slaves.size(); ++j) {
       const std::size_t s = b.slaves[j];
       std::string by = turned_by[s];
