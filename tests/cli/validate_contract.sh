@@ -127,10 +127,11 @@ assert abs(printed - c["stack_thicknesses_per_fold"]) < 1e-3, printed
 PY
 then ok "calibrate recovers the closed form's constants"; else fail "calibrate recovers the closed form's constants" "rc $rc: $(head -c 300 "$err")"; fi
 if grep -q "Just fitted and written by" "$WORK/cal.md"; then ok "report names the fit"; else fail "report names the fit" "$(grep -A2 Calibration "$WORK/cal.md" | head -5)"; fi
-# Bad cells are bad input: exit 2, one line naming the table, its line and the column (a cell
-# read by its prefix took "1.5x" as 1.5 and "2l.5" as 2; a NaN spoiled the pooled statistics).
+# A cell that is no number is bad input: exit 2, one line naming the table, its line and the
+# column (a cell read by its prefix took "1.5x" as 1.5 and "2l.5" as 2; a NaN spoiled the
+# pooled statistics).
 BADREF="$WORK/bad"
-for cell in '1.5x' 'nan' '-1.5'; do
+for cell in '1.5x' 'nan'; do
   rm -rf "$BADREF" && mkdir -p "$BADREF"
   { echo "$header"; echo "b,fe,rectangle,50,50,,,,,,,,$cell,250,210,7850,250,,,,,,,,,100,20,,,,,,t,n"; } >"$BADREF/axial.csv"
   run_in "$WORK" validate "$BADREF"
@@ -140,6 +141,22 @@ for cell in '1.5x' 'nan' '-1.5'; do
     fail "bad cell '$cell' named by table, line and column" "rc $rc: $(cat "$err")"
   fi
 done
+# A number that contradicts the schema (a negative thickness) leaves that row out, named by
+# table, line and column in the report and on stderr; the other rows are validated.
+rm -rf "$BADREF" && mkdir -p "$BADREF"
+{
+  echo "$header"
+  echo "neg,fe,rectangle,50,50,,,,,,,,-1.5,250,210,7850,250,,,,,,,,,100,20,,,,,,t,n"
+  echo "good,fe,rectangle,50,50,,,,,,,,1.5,250,210,7850,250,,,,,,,,,100,20,,,,,,t,n"
+} >"$BADREF/axial.csv"
+run_in "$WORK" validate "$BADREF" --report out/bad.md
+if [ "$rc" -eq 0 ] && grep -q "axial.csv:2: thickness_mm: -1.5 must be above 0 (row skipped)" "$err" &&
+  grep -q '| neg | fe | rectangle | skipped: invalid data: axial.csv:2: thickness_mm' "$WORK/out/bad.md" &&
+  grep -q '| good | fe | rectangle | mean_force_kN' "$WORK/out/bad.md"; then
+  ok "an invalid row is skipped, named, and the rest validated"
+else
+  fail "an invalid row is skipped, named, and the rest validated" "rc $rc: $(cat "$err")"
+fi
 
 # Rows the SuperBeam runs cannot make do not end the validation (a member shorter than two
 # folds is refused by the model; it aborted the validation): the section module's figures

@@ -88,6 +88,10 @@ void add_validate_command(CLI::App& app, int& exit_code) {
         if (f.schema.empty())
           std::cerr << "macrocrash validate: " << f.name << " not understood: " << f.problem
                     << "\n";
+      for (const auto* rows : {&summary.rows, &summary.bending})
+        for (const auto& r : *rows)
+          if (r.skipped.rfind("invalid data: ", 0) == 0)
+            std::cerr << "macrocrash validate: " << r.skipped.substr(14) << " (row skipped)\n";
       if (args->report.empty()) {
         std::cout << validation::markdown_report(summary);
       } else {

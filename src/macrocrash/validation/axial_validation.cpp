@@ -162,9 +162,9 @@ constexpr double kMaxDensity = 25000;  // kg/m^3
 
 double in_range(const std::string& key, double value, double lo, double hi, bool lo_open = true) {
   if (lo_open ? !(value > lo) : !(value >= lo))
-    throw DataError(
+    throw InvalidRow(
         fmt::format("{}: {} must be {} {}", key, value, lo_open ? "above" : "at least", lo));
-  if (!(value <= hi)) throw DataError(fmt::format("{}: {} is beyond {}", key, value, hi));
+  if (!(value <= hi)) throw InvalidRow(fmt::format("{}: {} is beyond {}", key, value, hi));
   return value;
 }
 
@@ -178,7 +178,7 @@ int whole(const CsvRow& row, const std::string& key, int lo, int hi) {
   const auto v = csv_number(row, key);
   if (!v) throw OutOfScope("missing " + key);
   if (*v != std::floor(*v) || *v < lo || *v > hi)
-    throw DataError(fmt::format("{}: {} is not a whole number from {} to {}", key, *v, lo, hi));
+    throw InvalidRow(fmt::format("{}: {} is not a whole number from {} to {}", key, *v, lo, hi));
   return int(*v);
 }
 
@@ -197,7 +197,7 @@ RowInput row_input(const CsvRow& row) {
   const auto t = positive(row, "thickness_mm", kMaxThickness);
   if (!t) throw OutOfScope("no thickness");
   if (*t < kThinnestWall)
-    throw DataError(
+    throw InvalidRow(
         fmt::format("thickness_mm: {} is implausibly thin (below {} mm)", *t, kThinnestWall));
   spec.thickness = *t;
   spec.name = row.count("id") ? row.at("id") : "";
@@ -209,7 +209,7 @@ RowInput row_input(const CsvRow& row) {
     spec.shape = section::Shape::circle;
     spec.diameter = need("diameter_mm");
     if (spec.thickness >= spec.diameter / 2)
-      throw DataError("thickness_mm: must be smaller than the radius (diameter_mm / 2)");
+      throw InvalidRow("thickness_mm: must be smaller than the radius (diameter_mm / 2)");
   } else if (shape == "polygon") {
     spec.shape = section::Shape::polygon;
     spec.side = need("side_mm");
@@ -231,7 +231,7 @@ RowInput row_input(const CsvRow& row) {
   }
   if (spec.shape != section::Shape::circle && spec.shape != section::Shape::polygon &&
       2 * spec.thickness > std::min(spec.width, spec.height))
-    throw DataError("thickness_mm: more than half the section's smaller extent");
+    throw InvalidRow("thickness_mm: more than half the section's smaller extent");
   material::Material& mat = in.material;
   const auto E = positive(row, "E_GPa", kMaxModulusGPa);
   const auto density = positive(row, "density_kg_m3", kMaxDensity);
@@ -245,9 +245,9 @@ RowInput row_input(const CsvRow& row) {
   const auto ultimate = positive(row, "ultimate_MPa", kMaxStressMPa);
   const auto n = csv_number(row, "hardening_exponent");
   if (n && !(*n > 0 && *n < 1))
-    throw DataError(fmt::format("hardening_exponent: {} must lie between 0 and 1", *n));
+    throw InvalidRow(fmt::format("hardening_exponent: {} must lie between 0 and 1", *n));
   if (yield && ultimate && *ultimate < *yield)
-    throw DataError(fmt::format("ultimate_MPa: {} is below yield_MPa ({})", *ultimate, *yield));
+    throw InvalidRow(fmt::format("ultimate_MPa: {} is below yield_MPa ({})", *ultimate, *yield));
   if (auto it = row.find("curve"); it != row.end() && !trimmed(it->second).empty()) {
     std::stringstream ss(it->second);
     std::string item;
@@ -260,7 +260,7 @@ RowInput row_input(const CsvRow& row) {
       in_range("curve (stress)", stress, 0, kMaxStressMPa);
       in_range("curve (plastic strain)", strain, 0, 10, false);
       if (!mat.curve.empty() && !(strain > mat.curve.back().first))
-        throw DataError("curve: plastic strains must increase");
+        throw InvalidRow("curve: plastic strains must increase");
       mat.curve.emplace_back(strain, stress * 1e-3);
     }
   }
@@ -285,8 +285,8 @@ RowInput row_input(const CsvRow& row) {
   const auto D = positive(row, "cs_D_per_s", 1e12);
   const auto q = positive(row, "cs_q", 100);
   if (D.has_value() != q.has_value())
-    throw DataError(D ? "cs_q: needed with cs_D_per_s" : "cs_D_per_s: needed with cs_q");
-  if (q && *q < 0.1) throw DataError(fmt::format("cs_q: {} is implausibly small (below 0.1)", *q));
+    throw InvalidRow(D ? "cs_q: needed with cs_D_per_s" : "cs_D_per_s: needed with cs_q");
+  if (q && *q < 0.1) throw InvalidRow(fmt::format("cs_q: {} is implausibly small (below 0.1)", *q));
   if (D) mat.strain_rate = material::CowperSymonds{*D * 1e-3, *q};
   return in;
 }
@@ -297,7 +297,7 @@ section::AnalysisOptions row_options(const CsvRow& row) {
   opt.velocity = positive(row, "velocity_m_s", 10000);
   opt.mass = positive(row, "mass_kg", 1e9);
   opt.length = positive(row, "length_mm", 100 * kMaxDimension);
-  if (opt.mass && !opt.velocity) throw DataError("velocity_m_s: needed with mass_kg");
+  if (opt.mass && !opt.velocity) throw InvalidRow("velocity_m_s: needed with mass_kg");
   for (const char* output : {"mean_force_kN", "peak_force_kN", "fold_length_mm", "lobes",
                              "energy_kJ", "stop_distance_mm"})
     positive(row, output, 1e9);
@@ -309,23 +309,26 @@ std::vector<std::pair<double, double>> read_curve(const std::string& path, const
   const auto header = read_csv_header(path);
   for (const auto& column : {x, y})
     if (std::find(header.begin(), header.end(), column) == header.end())
-      throw DataError(
+      throw CurveProblem(
           fmt::format("{}:1: {}: no such column (a curve has {}, {})", path, column, x, y));
   std::vector<std::pair<double, double>> c;
   for (const auto& p : read_csv(path)) {
     try {
       const auto px = csv_number(p, x), py = csv_number(p, y);
-      if (!px || !py) throw DataError(fmt::format("{}: no value", !px ? x : y));
+      if (!px || !py) throw CurveProblem(fmt::format("{}: no value", !px ? x : y));
       // Repeated abscissae are kept (FE exports often hold them); a curve that goes back is
       // no function of its abscissa.
       if (!c.empty() && *px < c.back().first)
-        throw DataError(fmt::format("{}: {} is below the row before ({})", x, *px, c.back().first));
+        throw CurveProblem(
+            fmt::format("{}: {} is below the row before ({})", x, *px, c.back().first));
       c.emplace_back(*px, *py);
+    } catch (const CurveProblem& e) {
+      throw CurveProblem(fmt::format("{}:{}: {}", path, csv_line(p), e.what()));
     } catch (const DataError& e) {
       throw DataError(fmt::format("{}:{}: {}", path, csv_line(p), e.what()));
     }
   }
-  if (c.size() < 2) throw DataError(fmt::format("{}: a curve needs at least two points", path));
+  if (c.size() < 2) throw CurveProblem(fmt::format("{}: a curve needs at least two points", path));
   return c;
 }
 
@@ -373,6 +376,12 @@ std::optional<double> interpolate(const std::vector<std::pair<double, double>>& 
   return std::nullopt;
 }
 
+// Why a row whose values contradict its schema (a negative thickness, an ultimate below the
+// yield) is left out, naming its table, line and column: the other rows are still validated.
+std::string invalid_row_reason(const CsvRow& row, const std::string& family, const InvalidRow& e) {
+  return fmt::format("invalid data: {}.csv:{}: {}", family, csv_line(row), e.what());
+}
+
 // The row's identity, and its section and material in `input`; `skipped` says why there are none.
 RowResult row_header(const CsvRow& row, const std::string& family, RowInput& input) {
   RowResult rr;
@@ -390,6 +399,8 @@ RowResult row_header(const CsvRow& row, const std::string& family, RowInput& inp
   rr.family = family;
   try {
     input = row_input(row);
+  } catch (const InvalidRow& e) {
+    rr.skipped = invalid_row_reason(row, family, e);
   } catch (const OutOfScope& e) {
     rr.skipped = e.what();
   }
@@ -424,7 +435,13 @@ RowResult axial_row(const CsvRow& row, const std::string& dir, const std::string
                            : "strength not given: geometry only (fold length, lobes)";
   if (input.assumed_yield) rr.note += "; yield: the Hollomon law's 0.2 % proof stress";
   if (input.assumed_elastic) rr.note += "; E or density not given: steel's";
-  section::AnalysisOptions opt = row_options(row);
+  section::AnalysisOptions opt;
+  try {
+    opt = row_options(row);
+  } catch (const InvalidRow& e) {
+    rr.skipped = invalid_row_reason(row, family, e);
+    return rr;
+  }
   opt.folding = constants;
   section::SectionResult res;
   try {
@@ -478,8 +495,15 @@ RowResult axial_row(const CsvRow& row, const std::string& dir, const std::string
     rr.compaction_predicted = res.stroke_check->bottoms_out;
   }
   const std::string curve_path = dir + "/curves/" + rr.id + ".csv";
+  std::vector<std::pair<double, double>> c;
   if (strength_known && opt.crush && std::filesystem::exists(curve_path)) {
-    const auto c = read_force_crush_curve(curve_path);
+    try {
+      c = read_force_crush_curve(curve_path);
+    } catch (const CurveProblem& e) {
+      rr.note += std::string("; curve not used: ") + e.what();
+    }
+  }
+  if (!c.empty()) {
     rr.reference_curve = c;
     constexpr int kPlotPoints = 600;  // a few points per mm: lobes of ~20 mm stay resolved
     for (int i = 0; i <= kPlotPoints; ++i) {
@@ -619,7 +643,11 @@ RowResult bending_row(const CsvRow& row, const std::string& dir, const std::stri
   for (const auto& a : energy_to) final_deg = std::max(final_deg, a.first);
   const std::string curve_path = dir + "/curves/" + rr.id + ".csv";
   if (std::filesystem::exists(curve_path)) {
-    rr.reference_curve = read_curve(curve_path, "rotation_deg", "moment_kNm");
+    try {
+      rr.reference_curve = read_curve(curve_path, "rotation_deg", "moment_kNm");
+    } catch (const CurveProblem& e) {
+      rr.note += std::string("; curve not used: ") + e.what();
+    }
     if (!rr.reference_curve.empty())
       final_deg = std::max(final_deg, rr.reference_curve.back().first);
   }
@@ -739,24 +767,7 @@ void for_each_row(const std::filesystem::path& path, const std::function<void(co
   }
 }
 
-void check_row_ids(const std::string& dir) {
-  // The leave-one-out constants and the curves are found by id: one row per id in the folder.
-  std::map<std::string, std::string> seen;  // id -> file:line
-  for (const auto& path : validation_tables(dir)) {
-    if (table_schema(read_csv_header(path.string())).empty()) continue;
-    for_each_row(path, [&](const CsvRow& row) {
-      const auto it = row.find("id");
-      const std::string id = it == row.end() ? "" : trimmed(it->second);
-      if (id.empty()) throw DataError("id: empty (every row needs its own)");
-      const std::string where = fmt::format("{}:{}", path.string(), csv_line(row));
-      if (const auto [at, added] = seen.emplace(id, where); !added)
-        throw DataError(fmt::format("id: '{}' is also the id of {}", id, at->second));
-    });
-  }
-}
-
 Summary validate_directory(const std::string& dir, const ConstantsForRow& constants) {
-  check_row_ids(dir);
   auto constants_of = [&](const CsvRow& row) {
     const auto it = row.find("id");
     return constants && it != row.end() ? constants(it->second)

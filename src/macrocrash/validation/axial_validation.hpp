@@ -166,12 +166,22 @@ std::optional<double> mean_later_peak(const std::vector<std::pair<double, double
 // Calls f(row) for each row of the table at `path`; a DataError comes out with the row's file
 // and line before its message.
 void for_each_row(const std::filesystem::path& path, const std::function<void(const CsvRow&)>& f);
-// Every row of the folder's tables has an id of its own (DataError otherwise).
-void check_row_ids(const std::string& directory);
 // A row out of the program's scope (a shape it has no section for, a missing dimension):
 // reported as skipped, with this reason.
 struct OutOfScope : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+// A row whose cells are numbers but contradict its schema or the physics (a negative thickness,
+// an ultimate below the yield, cs_D_per_s without cs_q): reported as skipped with its table,
+// line and column, and said on stderr, while the other rows are validated (a hidden folder's
+// one odd row must not cost the whole report). A cell that is no number at all is a DataError.
+struct InvalidRow : OutOfScope {
+  using OutOfScope::OutOfScope;
+};
+// A curve file the row cannot use (its columns missing, fewer than two points, its abscissa
+// going back): the row is validated without the curve's comparisons, and its note says why.
+struct CurveProblem : OutOfScope {
+  using OutOfScope::OutOfScope;
 };
 
 // The tables (*.csv) at the top of `directory`, in name order; throws std::runtime_error when

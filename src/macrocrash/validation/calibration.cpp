@@ -70,23 +70,23 @@ section::SectionResult analysed(const CalibrationRow& r, const section::FoldingC
 }  // namespace
 
 std::vector<CalibrationRow> calibration_rows(const std::string& directory) {
-  check_row_ids(directory);
   std::vector<CalibrationRow> out;
   for (const auto& path : validation_tables(directory)) {
     if (table_schema(read_csv_header(path.string())) != "axial") continue;
     for_each_row(path, [&](const CsvRow& row) {
       RowInput input;
+      section::AnalysisOptions full;
       try {
         input = row_input(row);
+        full = row_options(row);
       } catch (const OutOfScope&) {
         return;  // the validation report says why
       }
       CalibrationRow r;
-      r.id = row.at("id");
+      r.id = row.count("id") ? row.at("id") : "";
       r.family = path.stem().string();
       r.spec = input.spec;
       r.material = input.material;
-      const section::AnalysisOptions full = row_options(row);
       r.options.crush = full.crush;
       r.options.velocity = full.velocity;
       // Without a strength only the fold geometry is a prediction (axial_validation.hpp).
@@ -100,10 +100,14 @@ std::vector<CalibrationRow> calibration_rows(const std::string& directory) {
         return;
       }
       if (input.strength_known && full.crush && std::filesystem::exists(curve_path)) {
-        const auto c = read_force_crush_curve(curve_path);
-        // The fold length does not depend on the constants (§2.7), so the reference's later
-        // peaks are measured once.
-        r.later_peak_kN = mean_later_peak(c, res.fold_length);
+        try {
+          const auto c = read_force_crush_curve(curve_path);
+          // The fold length does not depend on the constants (§2.7), so the reference's later
+          // peaks are measured once.
+          r.later_peak_kN = mean_later_peak(c, res.fold_length);
+        } catch (const CurveProblem&) {
+          // the validation report says why
+        }
       }
       if (r.mean_force_kN || r.lobes || r.later_peak_kN) out.push_back(std::move(r));
     });
