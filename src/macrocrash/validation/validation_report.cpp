@@ -173,10 +173,10 @@ std::string drop_section(const Summary& s, const std::string& family,
   }
   if (compacted)
     md += fmt::format(
-        "\nOf the {} drops without a stop distance (the striker compacted the tube before it "
+        "\nOf the {} {} without a stop distance (the striker compacted the tube before it "
         "stopped), the section module's stroke check (design-checks.md rule 5) predicts "
         "compaction for {}.\n",
-        compacted, compaction_predicted);
+        compacted, compacted == 1 ? "drop" : "drops", compaction_predicted);
   if (!plots_folder.empty()) {
     md += "\nPredicted against reference, one dot a row (dashed: +-15 %).\n\n";
     for (const auto& p : scatter_plots(family))
@@ -260,7 +260,8 @@ std::string markdown_report(const Summary& s, const std::string& plots_folder) {
         k.stack_thicknesses_per_fold, k.fold_energy_factor,
         k.later_lobe_start_angle * 180 / std::numbers::pi);
     md += fmt::format(
-        "Fitted on {} mean forces and {} later peaks (least squares of the relative errors, "
+        "Fitted on {} mean forces or lobe counts and {} later peaks (least squares of the "
+        "relative errors, "
         "NLopt BOBYQA/COBYLA): rms error {:.1f} % and {:.1f} %. {}\n",
         c.fit.force_rows, c.fit.peak_rows, 100 * c.fit.force_rms_error, 100 * c.fit.peak_rms_error,
         c.calibrated_now ? "Just fitted and written by `--calibrate`."
