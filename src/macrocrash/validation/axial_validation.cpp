@@ -623,10 +623,18 @@ RowResult bending_row(const CsvRow& row, const std::string& dir, const std::stri
     // Iy: about the axis parallel to the width (the height across it).
     about_height = major ? b.Iz > b.Iy : b.Iz < b.Iy;
   } else if (mentions("axis")) {
-    rr.skipped =
-        "loading names an axis that is not understood (the axis parallel to the N mm "
-        "side, or the major or minor axis)";
-    return rr;
+    // A section with equal second moments about every axis (a circle, a regular polygon, a
+    // square tube or cell grid) bends alike about any: the default axis is as good as the one
+    // named. Any other needs the axis known.
+    const bool square =
+        (spec.shape == section::Shape::rectangle || spec.shape == section::Shape::multicell) &&
+        std::abs(spec.width - spec.height) < 1e-9 && spec.cells_x == spec.cells_y;
+    if (spec.shape != section::Shape::circle && spec.shape != section::Shape::polygon && !square) {
+      rr.skipped =
+          "loading names an axis that is not understood (the axis parallel to the N mm "
+          "side, or the major or minor axis)";
+      return rr;
+    }
   }
   rr.note = material::flow_stress_origin(input.material);
   if (input.assumed_yield) rr.note += "; yield: the Hollomon law's 0.2 % proof stress";
