@@ -46,6 +46,44 @@ double run_to_end(Simulation& sim, double end_time) {
   return std::max(worst, sim.energies().balance_error);
 }
 
+TEST(Verification, HeavyMassDampingCreepsAndStopsWithoutFlippingTheVelocity) {
+  // 1 kg on a 1 kN/mm spring (omega = 1 /ms) at 1 m/s, mass-proportional damping c = 10 /ms:
+  // overdamped (c / 2 omega = 5), x(t) = v0 / s (e^(r1 t) - e^(r2 t)), r = -c/2 +- s/2,
+  // s = sqrt(c^2 - 4 omega^2): it creeps forward to x_max = 0.0964 mm at 0.468 ms and back
+  // to rest without crossing zero, the damper taking the whole 0.5 J. The spring's step
+  // (1.8 ms) made c dt = 18: the semi-implicit damping factor (1 - c dt/2) / (1 + c dt/2) was
+  // negative, and the mass jumped back and forth with its velocity's sign flipped every step.
+  const auto m = testing::model_from(
+      "nodes: {1: [0, 0, 0], 2: [100, 0, 0]}\n"
+      "elements:\n"
+      "  - {id: 1, type: spring, nodes: [1, 2], stiffness: 1 kN/mm}\n"
+      "  - {id: 2, type: mass, node: 2, mass: 1 kg}\n"
+      "fixed: [{nodes: [1], dofs: all}, {nodes: [2], dofs: [y, z]}]\n"
+      "initial_velocity: [{nodes: [2], velocity: [1 m/s, 0, 0]}]\n"
+      "control: {end_time: 40 ms, damping: 10}\n",
+      "heavy_damping");
+  Simulation sim(m);
+  const std::size_t tip = std::size_t(sim.node_index(2));
+  const double c = 10, w = 1, root = std::sqrt(c * c - 4 * w * w);
+  const double r1 = -c / 2 + root / 2, r2 = -c / 2 - root / 2;
+  const double t_max = std::log(r2 / r1) / (r1 - r2);
+  const double x_max = (std::exp(r1 * t_max) - std::exp(r2 * t_max)) / root;  // mm (v0 = 1)
+  double largest = 0, lowest = 0;
+  while (sim.time() < 40) {
+    sim.step();
+    largest = std::max(largest, sim.displacement(tip).x());
+    lowest = std::min(lowest, sim.displacement(tip).x());
+  }
+  sim.compute();
+  std::printf("measured: largest %.5f mm (hand %.5f), lowest %.2e mm, damping %.5f J\n", largest,
+              x_max, lowest, sim.energies().damping);
+  // The step is now 1 / c = 0.1 ms, a fifth of the creep's rise: the trapezoidal damping is
+  // 10 % short of the peak there (the step's bound keeps the sign, not the accuracy).
+  EXPECT_NEAR(largest / x_max, 1.0, 0.12);
+  EXPECT_GE(lowest, -1e-6 * x_max);
+  EXPECT_NEAR(sim.energies().damping, 0.5, 0.005);
+}
+
 TEST(Verification, CantileverTipForceMatchesPL3Over3EI) {
   const double P = 0.01;  // kN: deflection L/50, geometric stiffening below 0.05 %
   const auto m =

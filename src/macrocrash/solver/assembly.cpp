@@ -1042,6 +1042,15 @@ double Simulation::choose_step(double margin, std::vector<ElementStep>* per_elem
     dt = *control_.max_dt;
     step_limited_by_ = "control.max_dt";
   }
+  // Mass-proportional damping c is taken semi-implicitly, v+ = ((1 - c dt/2) v- + dt F/m) /
+  // (1 + c dt/2): beyond c dt = 2 the factor turns negative and the velocity flips its sign
+  // every step (c = 1e9 /ms held a mass jumping between two positions with its kinetic energy
+  // fixed and a damping energy that fell). At c dt <= 1 it keeps a third of the velocity at
+  // least, as a damper's m/c bounds the step (docs/derivations.md §6).
+  if (control_.damping > 0 && dt > 1 / control_.damping) {
+    dt = 1 / control_.damping;
+    step_limited_by_ = "control.damping (at most 1 / damping)";
+  }
   // At least ten steps to the end time: a step longer than twice it took none (a soft spring
   // stepping 57 ms in a 5 ms run reported completed at 0 ms), and one near it stopped short.
   // A model with no element at all (masses and rigid bodies on kinematic walls) has nothing to
