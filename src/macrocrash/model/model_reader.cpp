@@ -97,8 +97,16 @@ class ModelReader {
     read_initial_velocities();
     read_walls();
     read_barriers();
-    if (const YAML::Node g = root_["gravity"])
+    if (const YAML::Node g = root_["gravity"]) {
       model_.gravity = vec3(g, "gravity", u::kAcceleration);
+      // Bare numbers are mm/ms^2, so a bare 9.81 is a thousand g: a unit left out, surely.
+      constexpr double kMostGravity = 1.0;  // mm/ms^2 = 1000 m/s^2, about 100 g
+      if (model_.gravity.norm() > kMostGravity)
+        in_.fail(g, "gravity",
+                 fmt::format("{:.4g} m/s^2 ({:.0f} g) is no gravity: bare numbers are mm/ms^2 "
+                             "(give [0, 0, -9.81 m/s^2], or -0.00981)",
+                             1e3 * model_.gravity.norm(), 1e3 * model_.gravity.norm() / 9.80665));
+    }
     read_control();
     read_output();
     read_parts();
