@@ -213,8 +213,7 @@ double SuperBeamGroup::crush_capacity(const SuperBeamProperties& p, double own_c
   // on a 300 mm tube of 50 x 50 x 1.5 mm).
   const double compacted_height = std::max(p.length - p.crushable_length, 0.0);
   const double height = std::max(p.length - own_crush, 1e-3 * p.length);
-  const double squash =
-      p.stack_squash_load * std::max(1.0, compacted_height / std::max(height, 1e-300));
+  const double squash = p.stack_squash_load * std::max(1.0, compacted_height / height);
   return std::max(lobe_force, std::min(lobe_force + p.EA / p.length * over, squash));
 }
 

@@ -858,7 +858,8 @@ void Simulation::assemble(const model::Model& m) {
   for (std::size_t r = 0; r < rigid_.size(); ++r) {
     const std::uint8_t held = fixed_[rigid_[r].master] & 7;
     if (held == 0) continue;
-    for (const Wall& wall : walls_) {
+    for (std::size_t k = 0; k < walls_.size(); ++k) {
+      const Wall& wall = walls_[k];
       const model::Wall& w = wall.spec;
       if (w.velocity.dot(w.normal) == 0) continue;
       Vec3 n_free = w.normal;
@@ -867,8 +868,7 @@ void Simulation::assemble(const model::Model& m) {
       if (n_free.squaredNorm() >= 1e-12) continue;
       bool meets = false;
       for (const std::size_t node : rigid_[r].slaves) meets = meets || wall.applies[node];
-      for (const BodySkin& skin : skins_)
-        meets = meets || (skin.body == r && skin.meets_wall[std::size_t(&wall - walls_.data())]);
+      for (const BodySkin& skin : skins_) meets = meets || (skin.body == r && skin.meets_wall[k]);
       if (!meets) continue;
       const model::RigidBody& rb = m.rigid_bodies[r];
       throw error_at(rb.source,

@@ -82,18 +82,20 @@ namespace {
 // (the prism of the rectangle along the normal), and on each of the prism's four edge lines the
 // box's point farthest behind the plane. The deepest point of the box within the prism is a
 // vertex of their intersection, one of these or a corner (a linear function over a convex
-// polytope). Empty for a box wholly in front of the rectangle or wholly beside it.
-std::vector<Vec3> box_points_on_rectangle_edges(const Vec3& centre, const Mat3& axes,
-                                                const Vec3& half, const model::Wall& wall,
-                                                const Vec3& plane_point) {
-  std::vector<Vec3> out;
+// polytope). Into `out`, each point once and none that is a corner: a corner on the
+// rectangle's edge, or an edge lying on a side plane, is found more than once (by round-off on
+// one side only), and a point counted twice pulls the force towards itself. Empty for a box
+// wholly in front of the rectangle or wholly beside it.
+void box_points_on_rectangle_edges(const Vec3& centre, const Mat3& axes, const Vec3& half,
+                                   const std::vector<Vec3>& corners, const model::Wall& wall,
+                                   const Vec3& plane_point, std::vector<Vec3>& out) {
+  out.clear();
   const Vec3 across = wall.up.cross(wall.normal), up = wall.up;
   const double hw = 0.5 * wall.width, hh = 0.5 * wall.height;
   auto in_prism = [&](const Vec3& x, double slack) {
     const Vec3 r = x - plane_point;
     return std::abs(r.dot(across)) <= hw + slack && std::abs(r.dot(up)) <= hh + slack;
   };
-  const std::vector<Vec3> corners = box_corners(centre, axes, half);
   // The box's twelve edges: corners differing in one index bit.
   for (int a = 0; a < 8; ++a)
     for (int bit = 1; bit < 8; bit <<= 1) {
@@ -130,7 +132,15 @@ std::vector<Vec3> box_points_on_rectangle_edges(const Vec3& centre, const Mat3& 
       }
       if (inside && lo <= hi && std::isfinite(hi)) out.push_back(origin - hi * wall.normal);
     }
-  return out;
+  const double same = 1e-6 * (1 + half.maxCoeff());
+  std::erase_if(out, [&](const Vec3& x) {
+    for (const Vec3& c : corners)
+      if ((x - c).norm() <= same) return true;
+    return false;
+  });
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (std::size_t j = out.size(); j-- > i + 1;)
+      if ((out[i] - out[j]).norm() <= same) out.erase(out.begin() + long(j));
 }
 
 }  // namespace
@@ -409,20 +419,7 @@ void Simulation::body_contact() {
       std::vector<Vec3>& edge_points = skin_edge_points_;
       edge_points.clear();
       if (finite && !s.sphere) {
-        edge_points = box_points_on_rectangle_edges(centre, A, s.half, wall, plane);
-        // Each point once: a corner on the rectangle's edge, or an edge lying on its side
-        // plane, is found more than once (and by round-off on one side only), and a point
-        // counted twice pulls the force towards itself.
-        const double same = 1e-6 * (1 + s.half.maxCoeff());
-        std::erase_if(edge_points, [&](const Vec3& x) {
-          for (const Vec3& c : points)
-            if ((x - c).norm() <= same) return true;
-          return false;
-        });
-        for (std::size_t i = 0; i < edge_points.size(); ++i)
-          for (std::size_t j = edge_points.size(); j-- > i + 1;)
-            if ((edge_points[i] - edge_points[j]).norm() <= same)
-              edge_points.erase(edge_points.begin() + long(j));
+        box_points_on_rectangle_edges(centre, A, s.half, points, wall, plane, edge_points);
         double deepest_edge = -std::numeric_limits<double>::infinity();
         for (const Vec3& x : edge_points)
           deepest_edge = std::max(deepest_edge, (plane - x).dot(wall.normal));

@@ -325,7 +325,7 @@ std::vector<std::pair<double, double>> read_curve(const std::string& path, const
     } catch (const CurveProblem& e) {
       throw CurveProblem(fmt::format("{}:{}: {}", path, csv_line(p), e.what()));
     } catch (const DataError& e) {
-      throw DataError(fmt::format("{}:{}: {}", path, csv_line(p), e.what()));
+      throw LocatedDataError(fmt::format("{}:{}: {}", path, csv_line(p), e.what()));
     }
   }
   if (c.size() < 2) throw CurveProblem(fmt::format("{}: a curve needs at least two points", path));
@@ -601,9 +601,8 @@ RowResult bending_row(const CsvRow& row, const std::string& dir, const std::stri
   // turned, not its width and height swapped (which would make a hat of other proportions).
   const section::SectionSpec& spec = input.spec;
   bool about_height = false;
-  const std::optional<double> side = number_before(loading, "mm side")
-                                         ? number_before(loading, "mm side")
-                                         : number_before(loading, "-mm side");
+  std::optional<double> side = number_before(loading, "mm side");
+  if (!side) side = number_before(loading, "-mm side");
   auto mentions = [&](const char* words) { return loading.find(words) != std::string::npos; };
   const bool major = mentions("major axis") || mentions("strong axis");
   const bool minor = mentions("minor axis") || mentions("weak axis");
@@ -766,11 +765,10 @@ void for_each_row(const std::filesystem::path& path, const std::function<void(co
   for (const auto& row : read_csv(path.string())) {
     try {
       f(row);
+    } catch (const LocatedDataError&) {
+      throw;  // a curve file's: it names its own file and line
     } catch (const DataError& e) {
-      const std::string what = e.what();
-      // A curve file's error already names its own file.
-      if (what.rfind(path.parent_path().string(), 0) == 0) throw;
-      throw DataError(fmt::format("{}:{}: {}", path.string(), csv_line(row), what));
+      throw LocatedDataError(fmt::format("{}:{}: {}", path.string(), csv_line(row), e.what()));
     }
   }
 }

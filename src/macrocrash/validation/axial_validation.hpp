@@ -33,6 +33,10 @@ int csv_line(const CsvRow& row);  // 0 for a row not read from a file
 struct DataError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// A DataError whose message already begins with its file and line.
+struct LocatedDataError : DataError {
+  using DataError::DataError;
+};
 // A number in a cell, the whole cell: throws DataError naming `column` otherwise.
 double parse_number(const std::string& text, const std::string& column);
 // A curve file's (x, y) columns, in order of x (which may repeat, never decrease).
