@@ -56,6 +56,18 @@ if s["max_energy_balance_error"] > 0.01:
     p.append(f"balance {s['max_energy_balance_error']}")
 if abs(tee["core_energy_J"] / E["internal"] - 1) > 0.02:
     p.append(f"core energy {tee['core_energy_J']:.3g} J of {E['internal']:.3g} J internal")
+# The core is its own kind of cell in the states (type 4), under the id the summary gives it,
+# with the core's energy: it was written as a SuperBeam of an id found nowhere else.
+import glob, re, xml.etree.ElementTree as ET
+last = sorted(glob.glob(w + "/out/states/state_*.vtu"))[-1]
+cells = {a.get("Name"): a.text.split() for a in ET.parse(last).iter("DataArray") if a.get("Name")}
+kinds = dict(zip(map(int, cells["element_id"]), map(int, cells["element_type"])))
+energy = dict(zip(map(int, cells["element_id"]), map(float, cells["energy_J"])))
+core = b.get("element")
+if core is None or kinds.get(core) != 4 or sorted(kinds.values()).count(4) != 1:
+    p.append(f"core cell: element {core}, types {kinds}")
+elif abs(energy[core] - b["energy_J"]) > 1e-6 * max(1.0, b["energy_J"]):
+    p.append(f"core cell energy {energy[core]} against {b['energy_J']}")
 rows = list(csv.DictReader(open(w + "/in_plane/history.csv")))
 m = max(math.hypot(float(r["element3_My1_kN_mm"]), float(r["element3_Mz1_kN_mm"])) for r in rows)
 if abs(m / M_ip - 1) > 0.03:

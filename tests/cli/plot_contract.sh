@@ -75,4 +75,25 @@ mkdir "$WORK/header-only"
 head -1 "$R/history.csv" >"$WORK/header-only/history.csv"
 expect_refused header_only "$WORK/header-only/history.csv" "no rows" none \
   plot "$WORK/header-only" --x time_ms --y node1_ux_mm -o p.svg
+# What plot and report write: an SVG (a report an HTML page) and nothing else, so that neither
+# replaces a results folder's own files (a review: "plot -o RUN/history.csv" overwrote the
+# history, exit 0, and the folder could no longer be read); a magnitude of one unit only (mm
+# with m/s plotted a number of no unit).
+cp "$R/history.csv" "$WORK/history.before"
+expect_refused plot_onto_history "command line" "-o: '$R/history.csv' is not an .svg file" none \
+  plot "$R" --x time_ms --y node1_ux_mm -o "$R/history.csv"
+expect_refused plot_onto_summary "command line" "is not an .svg file" none \
+  plot "$R" --x time_ms --y node1_ux_mm -o "$R/summary.json"
+expect_refused plot_png "command line" "-o: 'p.png' is not an .svg file" none \
+  plot "$R" --x time_ms --y node1_ux_mm -o p.png
+expect_refused report_onto_history "command line" "is not an .html file" none \
+  report "$R" -o "$R/history.csv"
+if cmp -s "$R/history.csv" "$WORK/history.before"; then ok results_untouched; else fail results_untouched "history.csv changed"; fi
+expect_refused magnitude_of_two_units "command line" "node1_ux_mm and node1_vx_m_per_s are in different units" none \
+  plot "$R" --x time_ms --y node1_ux_mm,node1_vx_m_per_s -o p.svg
+if "$1" plot "$R" --x time_ms --y node1_ux_mm -o "$WORK/upper.SVG" 2>"$WORK/err"; then
+  ok svg_in_capitals
+else
+  fail svg_in_capitals "$(snippet "$WORK/err")"
+fi
 finish

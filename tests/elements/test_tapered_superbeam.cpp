@@ -200,6 +200,68 @@ TEST(TaperedSuperBeam, EqualEndSectionsReproduceThePrismaticMember) {
     }
 }
 
+// Through compaction as well: once the folds are used up both compact from the force the last
+// fold closed on (a taper of equal ends compacted from 4 kN below the prismatic member, whose
+// lobe law at a whole number of lobes gave the next lobe's start; a review, session 18).
+TEST(TaperedSuperBeam, EqualEndSectionsCompactAsThePrismaticMember) {
+  const double end_time = 260;  // 258 mm of the 300 mm member's crush: past its 8 folds
+  Simulation prismatic(
+      testing::model_from(crush_model("section: tube", 1, 300, "", end_time), "prismatic"));
+  Simulation tapered(testing::model_from(
+      crush_model("section: tube, section_end: same_tube", 1, 300, "", end_time), "tapered"));
+  double worst_force = 0, compacted_force = 0;
+  while (prismatic.time() < end_time) {
+    prismatic.compute();
+    tapered.compute();
+    const auto &a = superbeams(prismatic).state[0], &b = superbeams(tapered).state[0];
+    worst_force = std::max(worst_force, std::abs(a.forces[0] - b.forces[0]));
+    if (a.mode == elements::SuperBeamMode::compacted)
+      compacted_force = std::max(compacted_force, std::abs(a.forces[0]));
+    prismatic.advance();
+    tapered.advance();
+  }
+  const double internal_a = prismatic.energies().internal, internal_b = tapered.energies().internal;
+  std::printf(
+      "measured: compacted up to %.1f kN; largest force difference %.2e kN; internal "
+      "%.6f against %.6f J\n",
+      compacted_force, worst_force, internal_a, internal_b);
+  EXPECT_GT(compacted_force, 100);  // the run did compact
+  EXPECT_LT(worst_force, 1e-6 * compacted_force);
+  EXPECT_NEAR(internal_b / internal_a, 1.0, 1e-9);
+}
+
+// A wall with `surface: sections` meets each end of a tapered element with that end's section:
+// the wide 70 x 70 end 35.8 mm below the centre line, the narrow 50 x 50 end 25.6 mm (outer
+// faces, half the height plus half the wall). Before, both ends reached with the element's
+// middle section, 60 x 60 x 1.4: both touched at 9.3 ms.
+TEST(TaperedSuperBeam, AWallMeetsEachEndWithItsOwnSection) {
+  // One wall per run: once one end is pushed, the element lifts the other.
+  auto first_contact = [](int node) {
+    const std::string yaml =
+        std::string(kSections) +
+        "nodes: {1: [0, 0, 0], 2: [250, 0, 0]}\n"
+        "members: [{type: superbeam, nodes: [1, 2], section: wide, section_end: narrow, "
+        "elements: 1}]\nfixed: [{nodes: [1, 2], dofs: [x, y, rx, ry, rz]}]\n"
+        "walls: [{name: floor, point: [0, 0, -40], normal: [0, 0, 1], velocity: [0, 0, 1 m/s], "
+        "surface: sections, nodes: [" +
+        std::to_string(node) + "]}]\ncontrol: {end_time: 20}\n";
+    Simulation sim(testing::model_from(yaml, "tapered wall"));
+    while (sim.time() < 20) {
+      sim.compute();
+      sim.advance();
+    }
+    return sim.walls()[0].first_contact;
+  };
+  // The wall moves at 1 mm/ms from 40 mm below the centre line.
+  const double wide_reach = 35 + 0.8, narrow_reach = 25 + 0.6;
+  const double wide = first_contact(1), narrow = first_contact(2);
+  std::printf(
+      "measured: first contact %.4f ms (wide end, hand %.4f), %.4f ms (narrow, hand %.4f)\n", wide,
+      40 - wide_reach, narrow, 40 - narrow_reach);
+  EXPECT_NEAR(wide, 40 - wide_reach, 0.05);
+  EXPECT_NEAR(narrow, 40 - narrow_reach, 0.05);
+}
+
 TEST(TaperedSuperBeam, SplittingATaperedMemberDoesNotChangeItsEnergy) {
   const CrushRecord one = run(crush_model(kTapered, 1, kLength, "", 200), 200);
   const CrushRecord three = run(crush_model(kTapered, 3, kLength, "", 200), 200);

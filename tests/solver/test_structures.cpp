@@ -377,6 +377,45 @@ TEST(CompactedSuperBeam, MassScalingHoldsTheStepAndBooksTheEnergyItGives) {
   EXPECT_LT(worst, 1e-9);  // exact but for round-off
 }
 
+TEST(MassScaling, AtTheStartItIsOfTheWholeModelAndStopsAtTheStepTheRunTakes) {
+  // A 100 mm bar of 10 x 10 mm steel, held at one end: its mass is 7.85e-6 x 100 x 100 =
+  // 0.0785 kg. The start's scaling raises a short element's density by f = (target / its
+  // step)^2, on both its nodes (LS-DYNA's DT2MS), so (f - 1) 0.0785 kg is added, and
+  // added_mass_percent is of the 0.0785 kg (a review found 2,905 % for this 94 %: the held
+  // node's added mass came off the free nodes' mass in the denominator). A target beyond the
+  // step the run takes anyway (max_dt, a tenth of end_time) scales to that step only: 0.87 kg
+  // were added for a max_dt of 0.02 ms that 0.073 kg reach.
+  auto model = [](const std::string& control) {
+    return testing::model_from(
+        "materials: {steel: {E: 210 GPa, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+        "sections: {bar: {shape: solid_rectangle, width: 10, height: 10, material: steel}}\n"
+        "nodes: {1: [0, 0, 0], 2: [100, 0, 0]}\n"
+        "elements: [{type: beam, nodes: [1, 2], section: bar, plastic: false}]\n"
+        "fixed: [{nodes: [1], dofs: all}]\n"
+        "initial_velocity: [{nodes: [2], velocity: [1 m/s, 0, 0]}]\n"
+        "control: {" +
+            control + "}\n",
+        "bar");
+  };
+  const double physical = 7.85e-6 * 100 * 100;
+  const double dt = Simulation(model("end_time: 1 ms")).dt();
+  auto expected = [&](double target) { return ((target / dt) * (target / dt) - 1) * physical; };
+  const Simulation at_002(model("end_time: 1 ms, mass_scaling_dt: 0.02 ms"));
+  const Simulation capped(model("end_time: 1 ms, mass_scaling_dt: 0.05 ms, max_dt: 0.02 ms"));
+  const Simulation tenth(model("end_time: 0.5 ms, mass_scaling_dt: 2 ms"));
+  std::printf(
+      "measured: step %.6f ms unscaled; added %.6f kg (%.2f %%), capped %.6f kg, at a "
+      "tenth of end_time %.6f kg\n",
+      dt, at_002.added_mass(), 100 * at_002.added_mass() / at_002.physical_mass(),
+      capped.added_mass(), tenth.added_mass());
+  EXPECT_NEAR(at_002.physical_mass(), physical, 1e-12);
+  EXPECT_NEAR(at_002.added_mass(), expected(0.02), 1e-9 * physical);
+  EXPECT_NEAR(at_002.dt(), 0.02, 1e-9);
+  EXPECT_NEAR(capped.added_mass(), at_002.added_mass(), 1e-12 * physical);
+  EXPECT_NEAR(capped.dt(), 0.02, 1e-9);
+  EXPECT_NEAR(tenth.added_mass(), expected(0.05), 1e-9 * physical);
+}
+
 TEST(CorotationalBeam, StoresTheWorkOfAnEndTurnedFarAboutASkewAxis) {
   // An elastic 10 x 10 mm steel bar, 100 mm, clamped at one end; the other end held in place and
   // turned at (0.03, 0.05, 0.02) rad/ms for 29 ms (a ramp of 1 ms each way): 100 degrees about

@@ -39,6 +39,19 @@ std::optional<std::vector<std::string>> columns_of(const std::string& list) {
   return out;
 }
 
+// A history column's unit: the suffix its name ends in (node4_vx_m_per_s: m_per_s), "" for a
+// column of no unit (lobes, mode, energy_balance_error).
+std::string unit_of(const std::string& column) {
+  // Longest first: "_kN_mm" before "_mm" and "_kN".
+  static const char* const units[] = {"m_per_s", "rad_per_ms", "kg_mm2", "kN_mm", "mm", "kN",
+                                      "kJ",      "J",          "deg",    "ms",    "kg", "g"};
+  for (const char* u : units) {
+    const std::string suffix = std::string("_") + u;
+    if (column.size() > suffix.size() && column.ends_with(suffix)) return u;
+  }
+  return "";
+}
+
 int plot(const PlotArgs& a) {
   static const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd"};
   output::Plot p;
@@ -49,6 +62,21 @@ int plot(const PlotArgs& a) {
   if (!xs || !ys) {
     std::cerr << "command line: " << (xs ? "--y" : "--x") << ": '" << (xs ? a.y : a.x)
               << "' is not a column or a comma list of columns (an empty name in it)\n";
+    return 2;
+  }
+  // A magnitude adds squares: of one quantity only (mm with m/s plotted a number of no unit).
+  for (const auto& [option, cols] : {std::pair{"--x", &*xs}, std::pair{"--y", &*ys}})
+    for (const auto& c : *cols)
+      if (unit_of(c) != unit_of(cols->front())) {
+        std::cerr << "command line: " << option << ": " << cols->front() << " and " << c
+                  << " are in different units ('" << unit_of(cols->front()) << "', '" << unit_of(c)
+                  << "'): a magnitude takes columns of one unit\n";
+        return 2;
+      }
+  // An SVG name only: "-o RESULTS/history.csv" replaced the run's own history with the plot,
+  // and "-o p.png" wrote SVG under a PNG's name.
+  if (!output::has_extension(a.output, {".svg"})) {
+    std::cerr << "command line: -o: '" << a.output << "' is not an .svg file (plot writes SVG)\n";
     return 2;
   }
   // CLI11 gives "--labels" with no value after it as one empty label.

@@ -36,6 +36,13 @@ std::string read_all(const std::filesystem::path& path) {
 
 int report(const ReportArgs& a) {
   const std::string out = a.output.empty() ? a.dir + "/report.html" : a.output;
+  // An HTML name only: "-o RESULTS/history.csv" replaced the run's own history with the report,
+  // after which neither report nor plot could read the folder.
+  if (!output::has_extension(out, {".html", ".htm"})) {
+    std::cerr << "command line: -o: '" << out
+              << "' is not an .html file (the report is one HTML page)\n";
+    return 2;
+  }
   const char* env = std::getenv("MACROCRASH_THREE_JS");
   const std::filesystem::path three = env && *env ? env : kThreeJs;
   output::ReportOptions options;

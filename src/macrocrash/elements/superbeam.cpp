@@ -205,6 +205,13 @@ double SuperBeamGroup::crush_capacity(const SuperBeamProperties& p, double own_c
   // packed into the stack height s it leaves, yields at sigma0 A 2H / s.
   const double over = std::max(own_crush - p.crushable_length, member_crush - member_crushable);
   if (over < 0) return lobe_force;
+  // From the force the last fold closed on: at a whole number of lobes the lobe law gives the
+  // next lobe's start, which a compacted stack never forms, and whether a member's crush landed
+  // on it or just short was round-off (a taper of two equal sections and the prismatic member
+  // compacted from forces 4 kN apart).
+  const double closed =
+      section::later_lobe_end_force(p.folds >= 0 ? fold_sequences[std::size_t(p.folds)].folds.back()
+                                                 : analyses[std::size_t(p.analysis)]);
   // Squashing the stack further packs the element's material into a shorter height h: the
   // solid it is then yields at sigma0 A L / h, the squash load at compaction times h_c / h
   // (its material is conserved; at h_c the two agree, §9.1). With the load held at its
@@ -214,7 +221,7 @@ double SuperBeamGroup::crush_capacity(const SuperBeamProperties& p, double own_c
   const double compacted_height = std::max(p.length - p.crushable_length, 0.0);
   const double height = std::max(p.length - own_crush, 1e-3 * p.length);
   const double squash = p.stack_squash_load * std::max(1.0, compacted_height / height);
-  return std::max(lobe_force, std::min(lobe_force + p.EA / p.length * over, squash));
+  return std::max(closed, std::min(closed + p.EA / p.length * over, squash));
 }
 
 void SuperBeamGroup::prepare() {

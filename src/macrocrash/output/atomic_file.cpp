@@ -2,6 +2,8 @@
 #include "macrocrash/output/atomic_file.hpp"
 
 #include <unistd.h>
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,6 +50,13 @@ void write_files_atomically(const std::vector<FileContent>& files) {
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   write_files_atomically({{path, content}});
+}
+
+bool has_extension(const std::string& path, const std::vector<std::string>& extensions) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return std::find(extensions.begin(), extensions.end(), ext) != extensions.end();
 }
 
 }  // namespace macrocrash::output

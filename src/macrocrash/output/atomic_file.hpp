@@ -17,4 +17,8 @@ struct FileContent {
 };
 void write_files_atomically(const std::vector<FileContent>& files);
 
+// Whether a path ends in one of the extensions (".svg"; letter case ignored): the commands that
+// write one kind of file refuse other names, which could be a results folder's own files.
+bool has_extension(const std::string& path, const std::vector<std::string>& extensions);
+
 }  // namespace macrocrash::output

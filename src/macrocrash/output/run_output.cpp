@@ -283,8 +283,14 @@ std::string vtu(const solver::Simulation& sim) {
       data[names.size() + 6].push_back(macro ? es.rotation_deg[1] : 0.0);
       data[names.size() + 7].push_back(macro ? es.twist_deg : 0.0);
       ids.push_back(g->ids[e]);
+      // A deformable joint's core is a cell of its own kind, with the element id the run gave
+      // it (summary.json joints.*.branches.*.element), not a SuperBeam's.
       const std::string type = g->type_name();
-      types.push_back(type == "beam" ? 1 : type == "spring" ? 2 : 3);
+      types.push_back(type == "beam"         ? 1
+                      : type == "spring"     ? 2
+                      : type == "superbeam"  ? 3
+                      : type == "joint core" ? 4
+                                             : 0);
     }
   }
   auto scalars = [&](const std::string& name, const std::vector<double>& v) {
@@ -434,7 +440,8 @@ nlohmann::json core_summary(const model::Joint& jt, const solver::Simulation& si
                                     "gussets inside the through-member under the branch",
                                     action, c.bearing_length);
     }
-    branches[std::to_string(p.branch)] = {{"mode", mode},
+    branches[std::to_string(p.branch)] = {{"element", cores->ids[i]},
+                                          {"mode", mode},
                                           {"collapse_axial_kN", c.axial},
                                           {"collapse_in_plane_kN_mm", c.in_plane},
                                           {"collapse_out_of_plane_kN_mm", c.out_of_plane},
@@ -513,8 +520,10 @@ nlohmann::json summary(const model::Model& m, const solver::Simulation& sim, con
   j["energy_balance_error"] = e.balance_error;
   j["max_energy_balance_error"] = std::max(info.max_balance_error, e.balance_error);
   j["added_mass_kg"] = sim.added_mass();
-  // Of the model's physical mass (control.mass_scaling_dt adds it as elements are crushed).
-  if (const double total = sim.mass_centre().mass - sim.added_mass(); total > 0)
+  // Of the model's physical mass, held nodes included (the start's scaling raises an element's
+  // mass on both its nodes): of the free nodes' alone, mass added at a held node made it 2,905 %
+  // for a cantilever's 94 %, or negative and left out.
+  if (const double total = sim.physical_mass(); total > 0)
     j["added_mass_percent"] = 100 * sim.added_mass() / total;
   j["added_inertia_kg_mm2"] = sim.added_inertia();
   json nodes = json::object();

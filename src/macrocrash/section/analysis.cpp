@@ -416,6 +416,12 @@ ForceEnergy static_crush_response(const SectionResult& r, double delta, bool tri
   return fe;
 }
 
+double later_lobe_end_force(const SectionResult& r) {
+  const LobeShape shape = lobe_shape(r, true);
+  const double a = std::numbers::pi / 2;
+  return a <= r.later_lobe_cap_angle ? shape.cap : r.later_lobe_force_scale * shape.raw_force(a);
+}
+
 SectionResult analyse(const SectionSpec& spec, const material::Material& mat,
                       const AnalysisOptions& opt) {
   SectionResult r;

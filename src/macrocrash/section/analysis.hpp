@@ -155,5 +155,9 @@ struct ForceEnergy {
 // `triggered`: a trigger dent has started the first fold, so the first lobe is shaped like the
 // later ones (docs/derivations.md §3.1) and still dissipates P_m delta_e.
 ForceEnergy static_crush_response(const SectionResult& r, double delta, bool triggered = false);
+// The static force at the end of a later lobe, where its fold has closed (a = pi/2): the force
+// a member's folds leave when they are all used up and the stack compacts instead of forming
+// the next lobe (static_crush_response at a whole number of lobes gives that next lobe's start).
+double later_lobe_end_force(const SectionResult& r);
 
 }  // namespace macrocrash::section

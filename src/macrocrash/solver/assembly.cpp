@@ -121,6 +121,17 @@ std::pair<Vec3, Vec3> rigid_motion(const model::Model& m, const std::string& bod
   return {V, omega};
 }
 
+// The step mass scaling holds: control.mass_scaling_dt, but no longer than the step the run
+// can take anyway (max_dt, a tenth of end_time, 1 / damping): mass added beyond that buys no
+// step (0.87 kg instead of 0.073 on a 0.079 kg beam held at a max_dt of 0.02 ms).
+std::optional<double> mass_scaling_target(const model::Control& c) {
+  if (!c.mass_scaling_dt) return std::nullopt;
+  double target = std::min(*c.mass_scaling_dt, c.end_time / 10);
+  if (c.max_dt) target = std::min(target, *c.max_dt);
+  if (c.damping > 0) target = std::min(target, 1 / c.damping);
+  return target;
+}
+
 }  // namespace
 
 // The deformable cores of the model's joints (elements/joint_core.hpp, docs/derivations.md
@@ -357,8 +368,13 @@ void Simulation::assemble(const model::Model& m) {
     frame.col(0) = e1;
     frame.col(1) = e3.cross(e1);
     frame.col(2) = e3;
-    for (int end = 0; end < 2; ++end)
-      node_outlines.push_back({end == 0 ? a : b, frame, e.offsets[std::size_t(end)], s.outline});
+    // A tapered element reaches a wall with the section at each of its ends, not its middle's
+    // (whose laws it otherwise takes): a crash box's wide end meets the wall 5 mm sooner.
+    for (int end = 0; end < 2; ++end) {
+      const int own = tapered && end == 1 ? e.section_end : e.section;
+      node_outlines.push_back({end == 0 ? a : b, frame, e.offsets[std::size_t(end)],
+                               m.sections[std::size_t(own)].outline});
+    }
     element_frames[e.id] = {frame, L};
     // Elastic data and lumped masses, common to beams and SuperBeams, with mass scaling.
     elements::ElasticBeam el;
@@ -395,10 +411,10 @@ void Simulation::assemble(const model::Model& m) {
       added_node_inertia_[a] += el.rotary_inertia - physical;
       added_node_inertia_[b] += el.rotary_inertia - physical;
     }
-    if (m.control.mass_scaling_dt) {
+    if (const auto target = mass_scaling_target(m.control)) {
       const double dt_e = elements::stable_dt(el, L) * m.control.dt_scale;
-      if (dt_e < *m.control.mass_scaling_dt) {
-        const double f = std::pow(*m.control.mass_scaling_dt / dt_e, 2);
+      if (dt_e < *target) {
+        const double f = std::pow(*target / dt_e, 2);
         added_mass_ += (f - 1) * el.mass;
         added_node_mass_[a] += 0.5 * (f - 1) * el.mass;
         added_node_mass_[b] += 0.5 * (f - 1) * el.mass;
@@ -1114,7 +1130,7 @@ void Simulation::follow_shortening() {
   for (CrushableBarrier& b : barriers_) b.mark_areas();
   // With control.mass_scaling_dt, mass is added instead where the step would fall below it,
   // enough that it stays there until the next recomputation (docs/derivations.md §6).
-  if (control_.mass_scaling_dt) scale_masses_to(*control_.mass_scaling_dt / kShortening);
+  if (const auto target = mass_scaling_target(control_)) scale_masses_to(*target / kShortening);
   std::vector<ElementStep> element_steps;
   const double dt = choose_step(kShortening, &element_steps);
   mark_step_weights(element_steps);

@@ -482,6 +482,13 @@ Simulation::MassCentre Simulation::mass_centre(bool before_kick) const {
   return c;
 }
 
+double Simulation::physical_mass() const {
+  double total = 0;
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (active_[i] && rigid_of_[i] < 0) total += nodes_.mass[i];  // a body's slaves are in it
+  return total - added_mass_;
+}
+
 std::string Simulation::fastest_node() const {
   std::size_t best = 0;
   double speed = -1;

@@ -137,6 +137,8 @@ class Simulation {
   const std::vector<std::unique_ptr<ElementGroup>>& groups() const { return groups_; }
   ElementRef element(int user_id) const;
   double added_mass() const { return added_mass_; }
+  // kg: every node's and body's mass before mass scaling, held nodes included.
+  double physical_mass() const;
   // What sets the time step: "superbeam element 7" (the stable step of what its nodes carry),
   // "wave transit of superbeam elements", "control.max_dt" or "" before the assembly.
   const std::string& step_limited_by() const { return step_limited_by_; }
