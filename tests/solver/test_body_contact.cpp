@@ -1,10 +1,13 @@
 // Semi-rigid bodies (issue 11 §4, docs/derivations.md §16): a body's contact box against a wall
 // and a member, checked against the crush distance, rebound and impulse worked out by hand and
 // against the statics of a simply supported beam loaded where the box presses it.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "macrocrash/core/input_error.hpp"
@@ -194,6 +197,53 @@ TEST(BodyContact, BoxIntoABarrierCrushesItOverItsShadow) {
 // L / c = 0.0193 ms. Far from the sphere the skin must leave the step as it is without it (to
 // the body's own k (1/M + r^2/I), 1e-6 of it here); within 10 mm it must have shortened it to
 // dt_scale x 2 / sqrt((2 / dt)^2 + k / m) at most before the bar can touch.
+// The same model turned as a whole steps and crushes as it does upright: which member nodes are
+// near a skin (whose masses set the contact's share of the step) is decided in the box's own
+// axes. A review found a 50 kg box flying into a clamped tube, turned 30 degrees about [1, 1, 1],
+// stepping at 0.030291 against 0.031245 ms from the start (by bounding boxes along the global
+// axes, which grow as the box turns), and 826 against 876 J into the skin.
+TEST(BodyContact, AModelTurnedAsAWholeStepsAndCrushesAsItDoesUpright) {
+  using Mat3 = Eigen::Matrix3d;
+  using Vec3 = Eigen::Vector3d;
+  auto model = [](const Mat3& R) {
+    auto v = [&R](double x, double y, double z) {
+      const Vec3 u = R * Vec3(x, y, z);
+      return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", u.x(), u.y(), u.z());
+    };
+    // Inertia about the body's centre, kg*mm^2, its tensor turned: T' = R T R^T (the model's
+    // off-diagonal components are the tensor's).
+    const Mat3 T = R * Vec3(1e6, 2e6, 1.5e6).asDiagonal() * R.transpose();
+    return fmt::format(
+        "materials: {{steel: {{E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}}}\n"
+        "sections: {{tube: {{shape: rectangle, width: 40, height: 60, thickness: 1.5, material: "
+        "steel}}}}\n"
+        "nodes: {{1: {}, 2: {}, 3: {}}}\n"
+        "members: [{{nodes: [1, 2], type: superbeam, section: tube, orientation: {}, elements: "
+        "4}}]\n"
+        "fixed: [{{nodes: [1, 2], dofs: all}}]\n"
+        "rigid_bodies: [{{name: block, nodes: [3], mass: 50 kg, inertia: [{:.17g}, {:.17g}, "
+        "{:.17g}, {:.17g}, {:.17g}, {:.17g}], contact: {{box: {{centre: {}, half_sizes: [200, 100, "
+        "50], axes: [{}, {}]}}, crush: [[0, 0], [10, 20], [100, 60]], stiffness: 100}}}}]\n"
+        "initial_velocity: [{{nodes: [3], velocity: {}}}]\n"
+        "control: {{end_time: 30}}\n",
+        v(0, -400, 0), v(0, 400, 0), v(300, 0, 0), v(0, 0, 1), T(0, 0), T(1, 1), T(2, 2), T(0, 1),
+        T(1, 2), T(2, 0), v(300, 30, 5), v(1, 0, 0), v(0, 1, 0), v(-10, 0, 0));
+  };
+  const Mat3 turned = Eigen::AngleAxisd(std::numbers::pi / 6, Vec3(1, 1, 1).normalized()).matrix();
+  Simulation upright(testing::model_from(model(Mat3::Identity()), "upright"));
+  Simulation other(testing::model_from(model(turned), "turned"));
+  const double dt_upright = upright.dt(), dt_turned = other.dt();
+  testing::run_to(upright, 30);
+  testing::run_to(other, 30);
+  const double wall_upright = upright.energies().wall, wall_turned = other.energies().wall;
+  std::printf("measured: step %.9f / %.9f ms, %ld / %ld steps, skin %.6f / %.6f J\n", dt_upright,
+              dt_turned, upright.steps(), other.steps(), wall_upright, wall_turned);
+  EXPECT_NEAR(dt_turned / dt_upright, 1.0, 1e-12);
+  EXPECT_EQ(other.steps(), upright.steps());
+  EXPECT_GT(wall_upright, 100);  // the box did crush its skin on the tube
+  EXPECT_NEAR(wall_turned / wall_upright, 1.0, 1e-6);
+}
+
 TEST(BodyContact, ALightNodeShortensTheStepOnlyWhenItComesNear) {
   auto model = [](bool skin, const char* speed = "-1 m/s") {
     return testing::model_from(

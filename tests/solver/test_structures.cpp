@@ -416,6 +416,36 @@ TEST(MassScaling, AtTheStartItIsOfTheWholeModelAndStopsAtTheStepTheRunTakes) {
   EXPECT_NEAR(tenth.added_mass(), expected(0.05), 1e-9 * physical);
 }
 
+TEST(RigidBody, ItsNodesReportTheBodysVelocityAtTheStepsTime) {
+  // A body of two nodes falling under gravity from rest while it spins about z at 0.02 rad/ms:
+  // its centre's velocity at t is -g t (9.81e-3 mm/ms^2), and a node at arm r has that plus
+  // omega x r. A review found a body's node reporting the body's velocity of one step before
+  // (the node's half-step velocities are set at the drift, a step behind the body's own).
+  Simulation sim(testing::model_from(
+      "nodes: {1: [-100, 0, 0], 2: [100, 0, 0]}\n"
+      "rigid_bodies: [{name: body, nodes: [1, 2], mass: 10 kg, centre: [0, 0, 0], inertia: "
+      "[1e5, 1e5, 1e5]}]\n"
+      "initial_velocity: [{nodes: [1, 2], angular: [0, 0, 0.02]}]\n"
+      "gravity: [0, 0, -9.81 m/s^2]\ncontrol: {end_time: 10 ms}\n",
+      "falling body"));
+  double worst = 0;
+  while (sim.time() < 10) {
+    sim.compute();
+    // (At t = 0 every node's velocity() is already a quarter into the first kick.)
+    for (int id : {1, 2}) {
+      if (sim.steps() == 0) break;
+      const std::size_t i = std::size_t(sim.node_index(id));
+      const std::size_t c = sim.rigid_body_node(0);
+      const Vec3 arm = sim.nodes().x[i] - sim.nodes().x[c];
+      const Vec3 expected = Vec3(0, 0, -9.81e-3 * sim.time()) + Vec3(0, 0, 0.02).cross(arm);
+      worst = std::max(worst, (sim.velocity(i) - expected).norm());
+    }
+    sim.advance();
+  }
+  std::printf("measured: largest difference from the body's velocity %.3g mm/ms\n", worst);
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(CorotationalBeam, StoresTheWorkOfAnEndTurnedFarAboutASkewAxis) {
   // An elastic 10 x 10 mm steel bar, 100 mm, clamped at one end; the other end held in place and
   // turned at (0.03, 0.05, 0.02) rad/ms for 29 ms (a ramp of 1 ms each way): 100 degrees about

@@ -270,6 +270,10 @@ Simulation::SkinBox Simulation::skin_box(const BodySkin& s) const {
   b.axes = R * s.axes;
   // The box's (sphere's) extent along the global axes: most members are nowhere near it.
   b.extent = s.sphere ? Vec3::Constant(s.radius) : Vec3(b.axes.cwiseAbs() * s.half);
+  if (s.sphere)
+    b.radius = s.radius;
+  else
+    b.half = s.half;
   b.surface_speed = nodes_.v[k].norm() +
                     nodes_.w[k].norm() * (s.centre.norm() + (s.sphere ? s.radius : s.half.norm()));
   return b;
@@ -288,6 +292,19 @@ bool Simulation::SkinBox::apart(const SegmentReach& seg, double margin) const {
          ((centre - seg.hi).array() > reach.array()).any();
 }
 
+bool Simulation::SkinBox::apart(const Vec3& a, const Vec3& b, double margin) const {
+  if (radius >= 0) {
+    const Vec3 d = b - a;
+    const double t =
+        d.squaredNorm() > 0 ? std::clamp((centre - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (a + t * d - centre).norm() > radius + margin;
+  }
+  const Vec3 qa = axes.transpose() * (a - centre), qb = axes.transpose() * (b - centre);
+  const Vec3 reach = half + Vec3::Constant(margin);
+  return (qa.cwiseMin(qb).array() > reach.array()).any() ||
+         ((-qa.cwiseMax(qb)).array() > reach.array()).any();
+}
+
 double Simulation::skin_margin(const SkinBox& b, double segment_speed) const {
   return std::max(kSkinApproach, 4 * dt_ * (segment_speed + b.surface_speed));
 }
@@ -299,7 +316,7 @@ bool Simulation::note_skin_neighbours() {
     for (const std::size_t g : s.segments) {
       const ContactSegment& seg = segments_[g];
       const SegmentReach reach = segment_reach(g);
-      if (!box.apart(reach, seg.radius + skin_margin(box, reach.speed)))
+      if (!box.apart(nodes_.x[seg.a], nodes_.x[seg.b], seg.radius + skin_margin(box, reach.speed)))
         lighter = take_lighter_nodes(s, seg) || lighter;
     }
   }
@@ -483,9 +500,15 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
     const ContactSegment& seg = segments_[g];
     const SegmentReach reach = dry ? segment_reach(g) : segment_reach_[g];
     if (!dry) {
-      // A lighter node coming near shortens the step before it can touch (skin_frequency).
+      // A lighter node coming near shortens the step before it can touch (skin_frequency): near
+      // in the box's own axes, so that the step does not depend on how the model is turned (by
+      // the bounding boxes along the global axes, a car turned 30 degrees about [1, 1, 1] took a
+      // 2 % shorter step and lost its symmetry).
       if (box.apart(reach, seg.radius + skin_margin(box, reach.speed))) continue;
-      if (take_lighter_nodes(s, seg)) skin_neighbour_nearer_ = true;
+      if (!box.apart(nodes_.x[seg.a], nodes_.x[seg.b],
+                     seg.radius + skin_margin(box, reach.speed)) &&
+          take_lighter_nodes(s, seg))
+        skin_neighbour_nearer_ = true;
     }
     if (box.apart(reach, seg.radius)) continue;
     const Vec3 xa = nodes_.x[seg.a], xb = nodes_.x[seg.b];

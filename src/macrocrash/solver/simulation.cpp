@@ -482,6 +482,12 @@ Simulation::MassCentre Simulation::mass_centre(bool before_kick) const {
   return c;
 }
 
+Vec3 Simulation::slave_velocity(std::size_t node) const {
+  const std::size_t k = rigid_[std::size_t(rigid_of_[node])].master;
+  const Vec3 omega = nodes_.R[k] * Vec3(0.5 * (w_prev_[k] + nodes_.w[k]));
+  return velocity(k) + omega.cross(nodes_.x[node] - nodes_.x[k]);
+}
+
 double Simulation::physical_mass() const {
   double total = 0;
   for (std::size_t i = 0; i < nodes_.size(); ++i)

@@ -98,7 +98,11 @@ class Simulation {
   std::size_t user_node_count() const { return node_ids_.size(); }
   Vec3 displacement(std::size_t i) const { return nodes_.x[i] - nodes_.x0[i]; }
   Vec3 rotation(std::size_t i) const;  // rotation vector of the triad (global), rad
-  Vec3 velocity(std::size_t i) const { return 0.5 * (v_prev_[i] + nodes_.v[i]); }
+  // The velocity at the step's time, the mean of the half steps' around it; a rigid body's node
+  // its body's at that time (its own half-step velocity is set at the drift, a step behind).
+  Vec3 velocity(std::size_t i) const {
+    return rigid_of_[i] >= 0 ? slave_velocity(i) : Vec3(0.5 * (v_prev_[i] + nodes_.v[i]));
+  }
   // The velocity the step started from, before its kick: at step 0 the model's initial velocity,
   // where velocity() is already halfway through an impulse at t = 0 (a node starting on a wall).
   Vec3 velocity_before_kick(std::size_t i) const { return v_prev_[i]; }
@@ -208,6 +212,7 @@ class Simulation {
   };
 
   void assemble(const model::Model& m);
+  Vec3 slave_velocity(std::size_t node) const;  // velocity() of a rigid body's node
   // A beam-like element's initial axes (local x, y, z as columns) and length, from assembly.
   struct ElementFrame {
     Mat3 axes;
@@ -262,9 +267,15 @@ class Simulation {
   struct SkinBox {
     Vec3 centre, extent;
     Mat3 axes;
+    Vec3 half = Vec3::Zero();  // a box's half sizes along its axes
+    double radius = -1;        // a sphere's, or -1 for a box
     double surface_speed = 0;
-    // Whether the segment lies more than `margin` from it, by bounding boxes.
+    // Whether the segment lies more than `margin` from it, by bounding boxes along the global
+    // axes (a quick, conservative filter; it depends on how the model is turned).
     bool apart(const SegmentReach& segment, double margin) const;
+    // The same, in the box's own axes (for a sphere, by its distance): what decides something
+    // the run's result depends on, so that it does not depend on how the model is turned.
+    bool apart(const Vec3& a, const Vec3& b, double margin) const;
   };
   SkinBox skin_box(const BodySkin& s) const;
   // A skin's contact with the members near it (its `near` list, or all its segments when
