@@ -608,5 +608,43 @@ TEST(StableStep, TooSmallAStepNamesTheElementThatSetsIt) {
   EXPECT_NE(wave.find("beam element 4"), std::string::npos) << wave;
 }
 
+// A run stopped by control.min_dt (the crushed SuperBeam's step falls below it) completes the
+// step at which it stops: its ledger holds that step's work as well as its elements' energy
+// (before: the external work of the step was missing, 131 J, and the balance read 2.6 %).
+TEST(MinDt, ARunStoppedByItEndsOnACompleteStep) {
+  const std::string text =
+      "materials:\n  steel: {E: 210 GPa, density: 7850 kg/m^3, yield: 250 MPa}\n"
+      "sections:\n  tube: {shape: rectangle, width: 54 mm, height: 54 mm, thickness: 1.4 mm, "
+      "material: steel}\n"
+      "nodes: {1: [0, 0, 0], 2: [0, 0, 200 mm]}\n"
+      "elements:\n"
+      "  - {id: 1, type: superbeam, nodes: [1, 2], section: tube, orientation: [1, 0, 0], "
+      "trigger: end}\n"
+      "fixed: [{nodes: [1], dofs: all}]\n"
+      "prescribed: [{nodes: [2], velocity: [~, ~, -10 m/s]}]\n"
+      "control: {end_time: 17 ms, min_dt: 0.025 ms}\n";
+  Simulation sim(testing::model_from(text, "min_dt_stop"));
+  bool stopped = false;
+  while (sim.time() < 17 && !stopped) {
+    try {
+      sim.compute();
+      sim.advance();
+    } catch (const solver::UnstableRun& e) {
+      stopped = true;
+      EXPECT_NE(e.message.find("control.min_dt"), std::string::npos) << e.message;
+    }
+  }
+  ASSERT_TRUE(stopped);
+  const solver::Energies e = sim.energies();
+  std::printf(
+      "measured: stopped at %.4f ms, internal %.2f J, external work %.2f J, balance "
+      "%.2e\n",
+      sim.time(), e.internal, e.external_work, e.balance_error);
+  // The prescribed end has travelled 10 mm/ms for the run's time, against ~5 kJ of folding.
+  EXPECT_GT(e.internal, 4000);
+  EXPECT_LT(e.balance_error, 1e-3);
+  EXPECT_NEAR(e.external_work, e.internal + e.kinetic, 1e-3 * e.external_work);
+}
+
 }  // namespace
 }  // namespace macrocrash

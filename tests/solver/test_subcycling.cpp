@@ -4,9 +4,11 @@
 // model stepped with every element every step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "macrocrash/solver/simulation.hpp"
 #include "model_text.hpp"
@@ -112,6 +114,100 @@ TEST(Subcycling, CantileverKeepsItsEulerBernoulliPeriodWithMostUpdatesSkipped) {
       (sub.levels[0] + sub.levels[1] / 2.0 + sub.levels[2] / 4.0 + sub.levels[3] / 8.0) / 20;
   EXPECT_NEAR(double(sub.updates) / double(sub.updates_every_step), expected_share, 0.002);
   EXPECT_EQ(every.updates_every_step, 0);  // off by default
+}
+
+// A 10 x 10 mm elastic steel bar along x, 19 elements of 52.1 mm from its root (most at level 2,
+// the first among them: what holds the root sees its impulses) and a 10 mm element at the tip
+// that sets the step, the tip pulled or pushed along the bar by 1 kN ramped over 2 ms and
+// settled by mass damping. `root` is what holds node 1: its fixed dofs, and the walls.
+std::string axial_bar(const std::string& root, const std::string& subcycling) {
+  return "materials:\n  steel: {E: 210 GPa, density: 7850 kg/m^3, yield: 2500 MPa}\n"
+         "sections:\n  bar: {shape: solid_rectangle, width: 10 mm, height: 10 mm, "
+         "material: steel}\n"
+         "nodes: {1: [0, 0, 0], 3: [990, 0, 0], 2: [1000, 0, 0]}\n"
+         "members:\n"
+         "  - {nodes: [1, 3], type: beam, section: bar, elements: 19, plastic: false}\n"
+         "  - {nodes: [3, 2], type: beam, section: bar, elements: 1, plastic: false}\n" +
+         root +
+         "loads: [{node: 2, force: [-1, 0, 0], curve: [[0, 0], [2, 1], [100, 1]]}]\n"
+         "control: {end_time: 30, damping: 0.5" +
+         subcycling + "}\n";
+}
+
+// What the outputs report under multi-rate stepping (docs/derivations.md §6, "What the
+// outputs report"): a subcycled element's force reaches a support as one impulse per interval,
+// so the reaction the kick sees is 0 on most steps and 2^k times the force on the step the
+// impulse comes; the reaction and the wall force reported are the force over the interval.
+// Settled, both carry the whole 1 kN load, on every step.
+TEST(Subcycling, ASupportAndAWallReportTheSettledLoadOnEveryStep) {
+  for (const bool on_wall : {false, true}) {
+    SCOPED_TRACE(on_wall ? "wall" : "fixed");
+    const std::string root = on_wall
+                                 ? "fixed: [{nodes: [1], dofs: [y, z, rx, ry, rz]}]\n"
+                                   "walls: [{name: stop, point: [0, 0, 0], normal: [1, 0, 0]}]\n"
+                                 : "fixed: [{nodes: [1], dofs: all}]\n";
+    Simulation sim(testing::model_from(axial_bar(root, ", subcycling: true"), "settled_bar"));
+    ASSERT_GE(sim.subcycling().elements_at_level[2], 15);
+    const std::size_t root_node = std::size_t(sim.node_index(1));
+    double lowest = 1e9, highest = -1e9;
+    while (sim.time() < 30) {
+      sim.compute();
+      if (sim.time() > 29.9) {  // the last ~60 steps: several intervals of every level
+        const double force = on_wall ? sim.walls()[0].force : sim.reaction(root_node).x();
+        lowest = std::min(lowest, force);
+        highest = std::max(highest, force);
+      }
+      sim.advance();
+    }
+    std::printf("measured (%s): %.6f to %.6f kN\n", on_wall ? "wall" : "reaction", lowest, highest);
+    EXPECT_NEAR(lowest, 1.0, 0.01);  // before: 0 on most steps and 4 kN on the others
+    EXPECT_NEAR(highest, 1.0, 0.01);
+  }
+}
+
+// Pushing a SuperBeam at 5 m/s through a prescribed node: the support's reaction gives the
+// work as one impulse per interval, booked at its start, while the element's internal energy
+// comes at its updates. The ledger closes at the steps at which every element has just been
+// updated, and the run reported there keeps its balance (before: 19 % at 0.02 ms), with the
+// energy of the run stepped every step.
+TEST(Subcycling, APrescribedPushKeepsTheBalanceItPaysForThroughItsImpulses) {
+  auto run = [](const std::string& subcycling, double& worst) {
+    const std::string text =
+        "materials:\n  steel: {E: 210 GPa, density: 7850 kg/m^3, yield: 250 MPa}\n"
+        "sections:\n  tube: {shape: rectangle, width: 54 mm, height: 54 mm, thickness: 1.4 mm, "
+        "material: steel}\n"
+        "nodes: {1: [0, 0, 0], 2: [0, 0, 500], 3: [0, 0, 520]}\n"
+        "members:\n"
+        "  - {id: 1, type: superbeam, nodes: [1, 2], section: tube, orientation: [1, 0, 0], "
+        "elements: 5, trigger: start}\n"
+        "elements:\n"
+        "  - {id: 2, type: beam, nodes: [2, 3], section: tube, orientation: [1, 0, 0]}\n"
+        "fixed:\n  - {nodes: [3], dofs: all}\n  - {nodes: all, dofs: [x, y, rx, ry, rz]}\n"
+        "prescribed: [{nodes: [1], velocity: [~, ~, 5 m/s]}]\n"
+        "control: {end_time: 10 ms" +
+        subcycling + "}\n";
+    Simulation sim(testing::model_from(text, "prescribed_push"));
+    worst = 0;
+    while (sim.time() < 10) {
+      sim.compute();
+      worst = std::max(worst, sim.energies().balance_error);
+      sim.advance();
+    }
+    return sim.energies();
+  };
+  double worst_every = 0, worst_sub = 0;
+  const solver::Energies every = run("", worst_every);
+  const solver::Energies sub = run(", subcycling: true", worst_sub);
+  std::printf(
+      "measured: internal %.2f J (every step) and %.2f J (subcycled); worst balance %.2e "
+      "and %.2e, at the end %.2e\n",
+      every.internal, sub.internal, worst_every, worst_sub, sub.balance_error);
+  EXPECT_LT(worst_every, 1e-9);
+  EXPECT_LT(worst_sub, 0.01);
+  EXPECT_LT(sub.balance_error, 1e-3);
+  // The push's work: 5 mm/ms over 10 ms against the tube's ~19 kN mean folding force.
+  EXPECT_NEAR(sub.internal / every.internal, 1.0, 0.003);
+  EXPECT_NEAR(sub.external_work, sub.internal + sub.kinetic, 1e-3 * sub.external_work);
 }
 
 }  // namespace

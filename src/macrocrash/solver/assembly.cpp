@@ -956,6 +956,9 @@ void Simulation::assemble(const model::Model& m) {
       groups_[k]->skip.assign(ne, 0);
       groups_[k]->interval.assign(ne, 1.0);
     }
+    impulse_excess_f_.assign(nodes_.size(), Vec3::Zero());
+    impulse_excess_m_.assign(nodes_.size(), Vec3::Zero());
+    wall_windows_.assign(walls_.size(), {});
   }
   if (!std::isfinite(dt)) {
     dt_ = m.control.end_time / 1000;
@@ -1120,6 +1123,7 @@ void Simulation::follow_shortening() {
   mark_step_weights(element_steps);
   if (dt < dt_) dt_ = dt;
   assign_levels(element_steps);
+  restart_step_ = steps_ + 1;
 }
 
 void Simulation::assign_levels(const std::vector<ElementStep>& per_element) {
@@ -1158,6 +1162,10 @@ void Simulation::assign_levels(const std::vector<ElementStep>& per_element) {
       k = std::min(k, node_level[g.interfaces[2 * e.element + sl].node]);
     sc.level[e.element] = k;
   }
+  int highest = 0;
+  for (const Subcycle& sc : subcycle_)
+    for (int l : sc.level) highest = std::max(highest, l);
+  wall_window_ = 1 << highest;
   // Every interval restarts at the next step: what the last impulses gave beyond this step is
   // taken back, so that each element's impulses add up to its force over the steps it acted.
   for (std::size_t k = 0; k < groups_.size(); ++k) {
@@ -1171,11 +1179,13 @@ void Simulation::assign_levels(const std::vector<ElementStep>& per_element) {
 }
 
 void Simulation::schedule_updates() {
+  all_updated_ = true;
   for (std::size_t k = 0; k < groups_.size(); ++k) {
     Subcycle& sc = subcycle_[k];
     ElementGroup& g = *groups_[k];
     for (std::size_t i = 0; i < sc.level.size(); ++i) {
       g.skip[i] = steps_ < sc.next[i];
+      all_updated_ = all_updated_ && !g.skip[i];
       g.interval[i] = double(steps_ - sc.last[i]);
       subcycle_updates_ += !g.skip[i];
     }
@@ -1196,15 +1206,30 @@ Simulation::SubcyclingRecord Simulation::subcycling() const {
 
 void Simulation::weight_slot_forces() {
   const double dta = 0.5 * (dt_prev_ + dt_);
+  std::fill(impulse_excess_f_.begin(), impulse_excess_f_.end(), Vec3::Zero());
+  std::fill(impulse_excess_m_.begin(), impulse_excess_m_.end(), Vec3::Zero());
   for (std::size_t k = 0; k < groups_.size(); ++k) {
     Subcycle& sc = subcycle_[k];
     ElementGroup& g = *groups_[k];
+    // Slot s of element i is slot_forces[12 i + 6 s ...], its node interfaces[2 i + s].
+    auto note_excess = [&](std::size_t i) {
+      const double* slot = &g.slot_forces[12 * i];
+      const double* held = &sc.force[12 * i];
+      for (std::size_t s = 0; s < 2; ++s) {
+        const std::size_t node = g.interfaces[2 * i + s].node;
+        for (int d = 0; d < 3; ++d) {
+          impulse_excess_f_[node][d] += slot[6 * s + std::size_t(d)] - held[6 * s + std::size_t(d)];
+          impulse_excess_m_[node][d] +=
+              slot[6 * s + 3 + std::size_t(d)] - held[6 * s + 3 + std::size_t(d)];
+        }
+      }
+    };
     for (std::size_t i = 0; i < sc.level.size(); ++i) {
       double* slot = &g.slot_forces[12 * i];
       double* held = &sc.force[12 * i];
       if (!g.skip[i]) {
         // The impulse of the whole interval: this step's dta, then 2^k - 1 steps of dt.
-        const long w = 1L << sc.level[i];
+        const long w = restart_step_ > steps_ ? restart_step_ - steps_ : 1L << sc.level[i];
         const double factor = (dta + double(w - 1) * dt_) / dta;
         for (int j = 0; j < 12; ++j) {
           held[j] = slot[j];
@@ -1220,6 +1245,7 @@ void Simulation::weight_slot_forces() {
       } else {
         std::fill(slot, slot + 12, 0.0);
       }
+      note_excess(i);
     }
   }
 }

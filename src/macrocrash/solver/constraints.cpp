@@ -21,6 +21,10 @@ void Simulation::transfer_rigid_forces() {
       f_friction_[k] += f_friction_[s];
       m_wall_[k] += r.cross(f_wall_[s]);
       m_friction_[k] += r.cross(f_friction_[s]);
+      if (!impulse_excess_f_.empty()) {
+        impulse_excess_f_[k] += impulse_excess_f_[s];
+        impulse_excess_m_[k] += impulse_excess_m_[s] + r.cross(impulse_excess_f_[s]);
+      }
     }
   }
 }

@@ -331,6 +331,16 @@ void Simulation::kick_chunk(std::size_t c) {
     kinetic_shadow_[i] = ke_shadow;
     v_prev_[i] = vm;
     nodes_.v[i] = vp;
+    // The ledger books the reaction the supports gave (above); the outputs report the one the
+    // elements' last updates ask for, without the impulse a subcycled element puts into one step
+    // of its interval (docs/derivations.md §6, "What the outputs report").
+    if (!impulse_excess_f_.empty()) {
+      for (int d = 0; d < 3; ++d) {
+        if (constrained >> d & 1) reaction[d] += impulse_excess_f_[i][d];
+        if (rotating_[i] && ((fixed_[i] >> (d + 3) & 1) || (pr && pr->mask[std::size_t(d + 3)])))
+          reaction_moment[d] += impulse_excess_m_[i][d];
+      }
+    }
     reaction_[i] = reaction;
     reaction_moment_[i] = reaction_moment;
     dth_new_[i] = dth_new;
@@ -387,8 +397,16 @@ void Simulation::compute() {
     tasks[t].group->update(nodes_, dt_prev_, tasks[t].begin, tasks[t].end);
   });
   // After the updates, which measure the chords at this step's positions; before the kick,
-  // which takes the next step.
-  follow_shortening();
+  // which takes the next step. A step that would fall below control.min_dt stops the run, but
+  // only once this step is complete: its elements have been updated, and without the kick the
+  // ledger would miss the work of the step's forces (the summary of a run stopped so had 2.6 %
+  // of balance error).
+  std::optional<UnstableRun> step_too_short;
+  try {
+    follow_shortening();
+  } catch (UnstableRun& e) {
+    step_too_short = std::move(e);
+  }
   if (subcycle_levels_ > 0) weight_slot_forces();
   const std::size_t nc = chunks(nodes_.size(), kNodeChunk);
   pool_->run(nc, [&](std::size_t c) { gather_chunk(c); });
@@ -400,18 +418,39 @@ void Simulation::compute() {
   pool_->run(nc, [&](std::size_t c) { kick_chunk(c); });
   for (long b : chunk_bad_node_)
     if (b >= 0) report_non_finite(std::size_t(b));
+  const double dta = 0.5 * (dt_prev_ + dt_);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     double force = rigid_wall_force_[w] + skin_wall_force_[w];
     for (const auto& cf : chunk_wall_force_) force += cf[w];
     WallRecord& r = wall_records_[w];
     r.force = force;
-    r.peak = std::max(r.peak, force);
-    r.impulse += force * 0.5 * (dt_prev_ + dt_);
-    if (force > 0) {
+    if (!wall_windows_.empty()) {
+      // A node that a subcycled element pushes against the wall is stopped by it in the one
+      // step the element's impulse comes: the force reported is the impulse over the last
+      // 2^k steps (the pattern's period) over their duration (docs/derivations.md §6).
+      WallWindow& window = wall_windows_[w];
+      const auto now = std::size_t(steps_ % kWallWindow);
+      window.impulse[now] = force * dta;
+      window.duration[now] = dta;
+      if (wall_window_ > 1) {
+        double impulse = 0, duration = 0;
+        for (int j = 0; j < wall_window_; ++j) {
+          const auto slot = (now + std::size_t(kWallWindow - j)) % std::size_t(kWallWindow);
+          impulse += window.impulse[slot];
+          duration += window.duration[slot];
+        }
+        r.force = impulse / duration;
+      }
+    }
+    r.peak = std::max(r.peak, r.force);
+    r.impulse += force * dta;
+    if (r.force > 0) {
       if (r.first_contact < 0) r.first_contact = time_;
       r.last_contact = time_;
     }
   }
+  if (subcycle_levels_ > 0 && all_updated_) synced_energies_ = ledger();
+  if (step_too_short) throw *step_too_short;
 }
 
 void Simulation::advance() {
@@ -424,6 +463,10 @@ void Simulation::advance() {
 }
 
 Energies Simulation::energies() const {
+  return subcycle_levels_ > 0 ? synced_energies_ : ledger();
+}
+
+Energies Simulation::ledger() const {
   Energies e;
   double shadow = 0;
   std::array<double, ledger_count> work{}, pending{};

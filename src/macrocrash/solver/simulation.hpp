@@ -91,6 +91,9 @@ class Simulation {
   const NodeStore& nodes() const { return nodes_; }
   NodeStore& nodes() { return nodes_; }
 
+  // The energy ledger at the current time. With control.subcycling, that of the last step at
+  // which every element was updated: only there has every element's internal energy caught up
+  // with the work its impulses did (docs/derivations.md §6, "What the ledger sees").
   Energies energies() const;
   // Node quantities at the current time (between compute() and advance()).
   int node_index(int user_id) const;
@@ -356,6 +359,26 @@ class Simulation {
   void assign_levels(const std::vector<ElementStep>& per_element);
   void schedule_updates();
   void weight_slot_forces();
+  // Multi-rate stepping: whether every element was updated this step, the ledger of the last
+  // such step, and the step at which every interval restarts after a recomputation of the
+  // step (the elements updated at the recomputation act for that one step only).
+  bool all_updated_ = true;
+  Energies synced_energies_;
+  long restart_step_ = -1;
+  Energies ledger() const;  // the energies at the current time, every element as it stands
+  // What the outputs report under multi-rate stepping, where a subcycled element's force
+  // reaches its nodes as one impulse per interval (docs/derivations.md §6, "What the outputs
+  // report"). Per node, this step: the impulse-carrying slot forces minus the forces of the
+  // elements' last updates, which a support's reaction leaves out. Per wall: the force times the
+  // step over the last kWallWindow steps, of which the last wall_window_ are averaged (2^k for
+  // the highest level k in use; 1 when nothing is subcycled, the raw force).
+  std::vector<Vec3> impulse_excess_f_, impulse_excess_m_;
+  static constexpr int kWallWindow = 32;  // 2^5, the highest level control.subcycling takes
+  struct WallWindow {
+    std::array<double, kWallWindow> impulse{}, duration{};
+  };
+  std::vector<WallWindow> wall_windows_;
+  int wall_window_ = 1;
   double initial_energy_ = 0, added_mass_ = 0, added_inertia_ = 0;
   double scaling_energy_ = 0;        // kinetic energy given to mass added during the run
   mutable double energy_scale_ = 0;  // largest energy held so far (balance denominator)
