@@ -532,6 +532,30 @@ PY
   if [ "$verdict" = ok ]; then ok moving-wall-meets-a-mass; else fail moving-wall-meets-a-mass "$verdict"; fi
 fi
 
+# The balance is watched at every step, whatever the history's interval: the contract model with
+# an energy_error_limit it cannot hold stops at the same step and time with history_interval
+# 0.001 and 0.37 ms (it was checked at the history's rows only: a run stopped for 0.000488 %
+# completed with a sparser history).
+for hi in 0.001 0.37; do
+  sed -e "s/energy_error_limit: [^,}]*//" -e "s/control: {end_time: 4 ms,/control: {end_time: 4 ms, energy_error_limit: 1e-7,/" \
+    -e "s/history_interval: 0.001 ms/history_interval: $hi ms/" "$MODEL" >"$WORK/tight-$hi.yaml"
+  run "tight-$hi" run "$WORK/tight-$hi.yaml" -o "out-tight-$hi" --quiet
+  eval "rc_$(echo $hi | tr . _)=$rc"
+done
+verdict=$("$PY" - "$WORK/out-tight-0.001" "$WORK/out-tight-0.37" <<'PY' 2>&1
+import json, sys
+a, b = (json.load(open(d + "/summary.json")) for d in sys.argv[1:3])
+keys = ["status", "steps", "end_time_ms", "max_energy_balance_error", "energy_balance_error"]
+diff = [k for k in keys if a.get(k) != b.get(k)]
+print("ok" if not diff and a["status"] == "unstable" else f"{[(k, a.get(k), b.get(k)) for k in keys]}")
+PY
+)
+if [ "$rc_0_001" -eq 3 ] && [ "$rc_0_37" -eq 3 ] && [ "$verdict" = ok ]; then
+  ok balance-watched-at-every-step
+else
+  fail balance-watched-at-every-step "exit codes $rc_0_001 / $rc_0_37; $verdict"
+fi
+
 # 9. -o reused: a run with fewer states than the one before removes the earlier run's
 # state_NNNN.vtu that its states.pvd does not list, and no other file of states/; a run refused
 # at its input leaves the folder as it was.

@@ -113,7 +113,7 @@ int run(const RunArgs& a) {
   const double history_interval =
       m.output.history_interval > 0 ? m.output.history_interval : end / 1000;
   const double state_interval = m.output.state_interval > 0 ? m.output.state_interval : end / 20;
-  double next_history = 0, next_state = 0;
+  double next_history = 0, next_state = 0, largest_balance_error = 0;
   // The progress line: on a terminal only, once the run has lasted a second, every 250 ms.
   const bool progress = !a.quiet && isatty(STDERR_FILENO) == 1;
   const auto loop_start = clock::now();
@@ -141,9 +141,15 @@ int run(const RunArgs& a) {
                         t, caught == SIGINT ? "SIGINT" : "SIGTERM");
         code = 128 + caught;
       }
-      if (t >= next_history - eps || last) {
-        const solver::Energies e = history.record(*sim);
-        next_history += history_interval;
+      // The balance is checked at every step, not at the history's rows only: a run's outcome
+      // (and its largest balance error) must not depend on how often it is written (a run
+      // stopped at 43.1 ms for 0.000488 % completed with history_interval 1.3 ms, and the
+      // ledger's energy scale, the largest energy seen, depended on where it was looked at).
+      const bool row = t >= next_history - eps || last;
+      const solver::Energies e = row ? history.record(*sim) : sim->energies();
+      largest_balance_error = std::max(largest_balance_error, e.balance_error);
+      if (row) next_history += history_interval;
+      {
         // Central differences near their limit show up to 1 / (1 - (w dt / 2)^2) ~ 5 times the
         // true kinetic energy in the mean of the half steps; ten times all the energy the run
         // was given is a runaway that the balance (whose potential grows to match) misses.
@@ -203,7 +209,7 @@ int run(const RunArgs& a) {
   }
   info.wall_time_s = std::chrono::duration<double>(clock::now() - start).count();
   info.states = states.count();
-  info.max_balance_error = history.max_balance_error();
+  info.max_balance_error = std::max(largest_balance_error, history.max_balance_error());
   info.bodies = history.body_extremes();
   info.wall_forces_cfc60 = history.wall_forces_cfc60();
   info.crash = history.crash_pulse();
