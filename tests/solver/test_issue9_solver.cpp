@@ -656,5 +656,39 @@ TEST(Issue9KinematicWall, NodeStartingBehindAWallIsRefused) {
   EXPECT_NE(what.find("node 1 starts 5 mm behind wall 'floor'"), std::string::npos) << what;
 }
 
+// Two prescribed entries may drive one node in different components, each on its own curve:
+// the tip of a 400 mm tube cantilever turned about y at 0.004 rad/ms from the start, and pushed
+// along x only from 50 ms. At 40 ms it has turned 0.16 rad and not moved along x. A review
+// found the second entry's curve applied to both: the tip did not turn at all. The same
+// component given twice is refused.
+TEST(Issue9Prescribed, TwoEntriesDriveOneNodeEachOnItsOwnCurve) {
+  const std::string base =
+      std::string(kSteel) +
+      "sections: {tube: {shape: rectangle, width: 60 mm, height: 40 mm, thickness: 1.5 mm, "
+      "material: steel}}\n"
+      "nodes: {1: [0, 0, 0], 2: [400, 0, 0]}\n"
+      "members: [{nodes: [1, 2], type: superbeam, section: tube, orientation: [0, 0, 1]}]\n"
+      "fixed: [{nodes: [1], dofs: all}]\n"
+      "control: {end_time: 40 ms}\n";
+  const std::string two =
+      "prescribed:\n"
+      "  - {nodes: [2], angular: [0, 0.004, 0]}\n"
+      "  - {nodes: [2], velocity: [0.1, ~, ~], curve: [[0, 0], [50, 0], [51, 1], [100, 1]]}\n";
+  Simulation sim(testing::model_from(base + two, "two entries"));
+  run_to(sim, 40, [] {});
+  const std::size_t tip = std::size_t(sim.node_index(2));
+  std::printf("measured: tip turned %.6f rad about y (hand %.6f), moved %.3g mm along x\n",
+              sim.rotation(tip).y(), 0.004 * sim.time(), sim.displacement(tip).x());
+  EXPECT_NEAR(sim.rotation(tip).y(), 0.004 * sim.time(), 1e-9);
+  EXPECT_NEAR(sim.displacement(tip).x(), 0.0, 1e-12);
+  const std::string twice =
+      "prescribed:\n"
+      "  - {nodes: [2], angular: [0, 0.004, 0]}\n"
+      "  - {nodes: [2], angular: [~, 0.002, ~]}\n";
+  const std::string what = input_error_of(base + twice, "twice");
+  EXPECT_NE(what.find("node 2's ry is prescribed by an earlier entry too"), std::string::npos)
+      << what;
+}
+
 }  // namespace
 }  // namespace macrocrash

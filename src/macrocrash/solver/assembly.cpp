@@ -121,6 +121,8 @@ std::pair<Vec3, Vec3> rigid_motion(const model::Model& m, const std::string& bod
   return {V, omega};
 }
 
+constexpr const char* kDofNames[] = {"x", "y", "z", "rx", "ry", "rz"};
+
 // The step mass scaling holds: control.mass_scaling_dt, but no longer than the step the run
 // can take anyway (max_dt, a tenth of end_time, 1 / damping): mass added beyond that buys no
 // step (0.87 kg instead of 0.073 on a 0.079 kg beam held at a max_dt of 0.02 ms).
@@ -656,11 +658,16 @@ void Simulation::assemble(const model::Model& m) {
             throw error_at(p.source, fmt::format("node {} is both fixed and prescribed in the "
                                                  "same degree of freedom",
                                                  id));
+          if (pr.mask[std::size_t(d)])
+            throw error_at(p.source,
+                           fmt::format("node {}'s {} is prescribed by an earlier entry too: give "
+                                       "each component of a node's motion once",
+                                       id, kDofNames[std::size_t(d)]));
           pr.mask[std::size_t(d)] = true;
           pr.value[std::size_t(d)] = *p.velocity[std::size_t(d)];
+          pr.curves[std::size_t(d)] = p.curve;
           if (d >= 3) moment_carrying[i] = 1;
         }
-      if (!p.curve.empty()) pr.curve = p.curve;
     }
   loads_of_.assign(n, {});
   for (const auto& l : m.loads) {
@@ -699,14 +706,13 @@ void Simulation::assemble(const model::Model& m) {
     for (std::size_t s : b.slaves)
       nodes.push_back({node_ids_[s], nodes_.x[s] - nodes_.x[k], given[s]});
     const auto [V, omega] = rigid_motion(m, m.rigid_bodies[r].name, nodes);
-    static const char* const dof_names[] = {"x", "y", "z", "rx", "ry", "rz"};
     for (int d = 0; d < 6; ++d) {
       const double given_speed = d < 3 ? V[d] : 1000 * omega[d - 3];
       if ((fixed_[k] >> d & 1) && std::abs(given_speed) > 1e-12)
         throw error_at(m.rigid_bodies[r].source,
                        fmt::format("rigid body '{}' is fixed in {} but its initial velocity "
                                    "moves its centre of mass in it ({:.6g} {})",
-                                   m.rigid_bodies[r].name, dof_names[d], given_speed,
+                                   m.rigid_bodies[r].name, kDofNames[d], given_speed,
                                    d < 3 ? "m/s" : "rad/s"));
     }
     nodes_.v[k] = V;

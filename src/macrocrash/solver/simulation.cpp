@@ -163,13 +163,12 @@ void Simulation::kick_chunk(std::size_t c) {
     const Vec3& F = nodes_.f[i];
     const Prescribed* pr =
         prescribed_of_[i] >= 0 ? &prescribed_[std::size_t(prescribed_of_[i])] : nullptr;
-    const double pf = pr && !pr->curve.empty() ? pr->curve(t_half) : 1.0;
     Vec3 vp, reaction = Vec3::Zero();
     std::uint8_t constrained = fixed_[i];
     for (int d = 0; d < 3; ++d) {
       const bool presc = pr && pr->mask[std::size_t(d)];
       if ((fixed_[i] >> d & 1) || presc) {
-        vp[d] = presc ? pr->value[std::size_t(d)] * pf : 0.0;
+        vp[d] = presc ? pr->value[std::size_t(d)] * pr->factor(d, t_half) : 0.0;
         reaction[d] = mass * (vp[d] - vm[d]) / dta - F[d] + cd * mass * 0.5 * (vp[d] + vm[d]);
         constrained |= std::uint8_t(1u << d);
       } else {
@@ -265,7 +264,7 @@ void Simulation::kick_chunk(std::size_t c) {
         for (int d = 0; d < 3; ++d) {
           const bool presc = pr && pr->mask[std::size_t(d + 3)];
           if ((fixed_[i] >> (d + 3) & 1) || presc) {
-            wg[d] = presc ? pr->value[std::size_t(d + 3)] * pf : 0.0;
+            wg[d] = presc ? pr->value[std::size_t(d + 3)] * pr->factor(d + 3, t_half) : 0.0;
             c3[std::size_t(d)] = true;
           }
         }

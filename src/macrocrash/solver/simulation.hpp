@@ -156,7 +156,14 @@ class Simulation {
   struct Prescribed {
     std::array<bool, 6> mask{};
     std::array<double, 6> value{};
-    Curve curve;
+    // Each component with the curve of the entry that gives it: two entries may drive one node
+    // in different components on their own curves (one curve per node dropped the first
+    // entry's rotation under the second's delayed push).
+    std::array<Curve, 6> curves;
+    double factor(int d, double t) const {
+      const Curve& c = curves[std::size_t(d)];
+      return c.empty() ? 1.0 : c(t);
+    }
   };
   struct Load {
     Vec3 force, moment;
