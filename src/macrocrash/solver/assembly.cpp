@@ -980,6 +980,12 @@ void Simulation::assemble(const model::Model& m) {
     }
     impulse_excess_f_.assign(nodes_.size(), Vec3::Zero());
     impulse_excess_m_.assign(nodes_.size(), Vec3::Zero());
+    // Only a support reports a reaction: the excess is kept at constrained nodes and at the
+    // bodies' nodes (carried to their centre, which may be held), not at the free nodes where
+    // keeping it cost as much as the rest of the slot weighting.
+    reports_reaction_.assign(nodes_.size(), 0);
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      reports_reaction_[i] = fixed_[i] != 0 || prescribed_of_[i] >= 0 || rigid_of_[i] >= 0;
     wall_windows_.assign(walls_.size(), {});
   }
   if (!std::isfinite(dt)) {
@@ -1239,6 +1245,7 @@ void Simulation::weight_slot_forces() {
       const double* held = &sc.force[12 * i];
       for (std::size_t s = 0; s < 2; ++s) {
         const std::size_t node = g.interfaces[2 * i + s].node;
+        if (!reports_reaction_[node]) continue;
         for (int d = 0; d < 3; ++d) {
           impulse_excess_f_[node][d] += slot[6 * s + std::size_t(d)] - held[6 * s + std::size_t(d)];
           impulse_excess_m_[node][d] +=

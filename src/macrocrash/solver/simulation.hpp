@@ -393,7 +393,8 @@ class Simulation {
   // step over the last kWallWindow steps, of which the last wall_window_ are averaged (2^k for
   // the highest level k in use; 1 when nothing is subcycled, the raw force).
   std::vector<Vec3> impulse_excess_f_, impulse_excess_m_;
-  static constexpr int kWallWindow = 32;  // 2^5, the highest level control.subcycling takes
+  std::vector<std::uint8_t> reports_reaction_;  // nodes whose excess is kept (see above)
+  static constexpr int kWallWindow = 32;        // 2^5, the highest level control.subcycling takes
   struct WallWindow {
     std::array<double, kWallWindow> impulse{}, duration{};
   };
