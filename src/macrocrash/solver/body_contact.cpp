@@ -316,15 +316,20 @@ bool Simulation::note_skin_neighbours() {
     for (const std::size_t g : s.segments) {
       const ContactSegment& seg = segments_[g];
       const SegmentReach reach = segment_reach(g);
-      if (!box.apart(nodes_.x[seg.a], nodes_.x[seg.b], seg.radius + skin_margin(box, reach.speed)))
-        lighter = take_lighter_nodes(s, seg) || lighter;
+      // (The mass first: most segments near a skin carry no lighter node.)
+      const double mass = lightest_free_node(s, seg);
+      if (mass < s.lightest_near && !box.apart(nodes_.x[seg.a], nodes_.x[seg.b],
+                                               seg.radius + skin_margin(box, reach.speed))) {
+        s.lightest_near = mass;
+        lighter = true;
+      }
     }
   }
   return lighter;
 }
 
-bool Simulation::take_lighter_nodes(BodySkin& s, const ContactSegment& seg) const {
-  bool lighter = false;
+double Simulation::lightest_free_node(const BodySkin& s, const ContactSegment& seg) const {
+  double lightest = std::numeric_limits<double>::infinity();
   for (std::size_t node : {seg.a, seg.b}) {
     // A node held in all three translations cannot be moved by the skin: a wall to it. A node
     // of another rigid body moves with that body: its mass at the node is its centre's and its
@@ -339,12 +344,9 @@ bool Simulation::take_lighter_nodes(BodySkin& s, const ContactSegment& seg) cons
     } else if ((fixed_[node] & 7) == 7) {
       continue;
     }
-    if (mass > 0 && mass < s.lightest_near) {
-      s.lightest_near = mass;
-      lighter = true;
-    }
+    if (mass > 0) lightest = std::min(lightest, mass);
   }
-  return lighter;
+  return lightest;
 }
 
 void Simulation::push_contact(std::size_t node, const Vec3& point, const Vec3& force) {
@@ -505,10 +507,12 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
       // the bounding boxes along the global axes, a car turned 30 degrees about [1, 1, 1] took a
       // 2 % shorter step and lost its symmetry).
       if (box.apart(reach, seg.radius + skin_margin(box, reach.speed))) continue;
-      if (!box.apart(nodes_.x[seg.a], nodes_.x[seg.b],
-                     seg.radius + skin_margin(box, reach.speed)) &&
-          take_lighter_nodes(s, seg))
+      if (const double mass = lightest_free_node(s, seg);
+          mass < s.lightest_near && !box.apart(nodes_.x[seg.a], nodes_.x[seg.b],
+                                               seg.radius + skin_margin(box, reach.speed))) {
+        s.lightest_near = mass;
         skin_neighbour_nearer_ = true;
+      }
     }
     if (box.apart(reach, seg.radius)) continue;
     const Vec3 xa = nodes_.x[seg.a], xb = nodes_.x[seg.b];

@@ -296,8 +296,9 @@ class Simulation {
   // Records the lightest member node near each skin (BodySkin::lightest_near); true when one is
   // lighter than before.
   bool note_skin_neighbours();
-  // Lowers s.lightest_near to the segment's free nodes' masses; true when one was lighter.
-  bool take_lighter_nodes(BodySkin& s, const ContactSegment& seg) const;
+  // The lightest of the segment's nodes the skin can move (the mass it meets there; infinity
+  // when it can move neither: held, or the skin's own body).
+  double lightest_free_node(const BodySkin& s, const ContactSegment& seg) const;
   // The approach margin of segment `seg` to a skin: kSkinApproach, or four steps at the fastest
   // its nodes and the skin's surface can close in, if that is more.
   double skin_margin(const SkinBox& box, double segment_speed) const;
