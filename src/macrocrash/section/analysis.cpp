@@ -141,6 +141,39 @@ ModeSearch search_modes(const std::vector<PairTerms>& pairs, int n_walls, double
 
 // Plate buckling stress k pi^2 E / (12 (1 - nu^2)) (t/w)^2 and von Karman's effective width
 // (theory.md §1.9): k = 4 between two folding lines, 0.425 with one free edge.
+// The folding pattern of a (non-circular) section's wall graph: the fold length and the fold
+// direction of each wall; `stack` gets the height a compacted fold adds (§2.7).
+ModeSearch fold_pattern(const WallGraph& g, const FoldingDecomposition& dec,
+                        const SectionProperties& props, const FoldingConstants& folding,
+                        double* stack) {
+  if (std::none_of(dec.pairs.begin(), dec.pairs.end(),
+                   [](const CornerPair& p) { return !p.free_arm; }))
+    throw GeometryError{"section",
+                        "no corner held by two attached walls (only flat walls or "
+                        "free flanges): the section has no progressive folding "
+                        "mechanism; close it into a cell"};
+  std::vector<PairTerms> terms;
+  terms.reserve(dec.pairs.size());
+  for (const auto& p : dec.pairs) {
+    const auto& c = p.coefficients;
+    terms.push_back({&p, std::isfinite(c.a3) ? 2 * std::sqrt(c.a1 * c.a3 * p.M0 * p.N0 / 4) : kInf,
+                     c.a4 * p.N0 / 4});
+  }
+  double beta = 0;  // stationary hinge lines: 2 pi M0 per unit length, theory.md §1.3
+  for (const auto& w : g.walls)
+    beta += 2 * pi * (w.plies * w.hinge_thickness * w.hinge_thickness / 4) * w.length;
+  // A compacted fold adds n mean ply thicknesses to the stack (docs/derivations.md §2.7): each
+  // ply folds about its own mid-surface (§2.6), so a spot-welded flange pair stacks like its
+  // plies, not like one wall twice as thick.
+  double ply_length = 0;
+  for (const auto& w : g.walls) ply_length += w.plies * w.length;
+  *stack = folding.stack_thicknesses_per_fold * props.area / ply_length;
+  ModeSearch modes = search_modes(terms, int(g.walls.size()), beta, *stack);
+  if (!std::isfinite(modes.specific_force))
+    throw GeometryError{"section", "no compatible folding pattern found"};
+  return modes;
+}
+
 double effective_width(double w, double t, double k, const material::Material& m) {
   const double sigma_cr = k * pi * pi * m.E / (12 * (1 - m.nu * m.nu)) * (t / w) * (t / w);
   if (sigma_cr >= m.yield) return w;
@@ -422,6 +455,13 @@ double later_lobe_end_force(const SectionResult& r) {
   return a <= r.later_lobe_cap_angle ? shape.cap : r.later_lobe_force_scale * shape.raw_force(a);
 }
 
+double fold_half_length(const SectionSpec& spec, const FoldingConstants& folding) {
+  const WallGraph g = build_wall_graph(spec);
+  if (g.circular) throw GeometryError{"section", "fold_half_length: a circle has no wall graph"};
+  double stack = 0;
+  return fold_pattern(g, decompose(g), section_properties(g), folding, &stack).H;
+}
+
 SectionResult analyse(const SectionSpec& spec, const material::Material& mat,
                       const AnalysisOptions& opt) {
   SectionResult r;
@@ -444,32 +484,8 @@ SectionResult analyse(const SectionSpec& spec, const material::Material& mat,
     r.peak_force = A * std::min(mat.yield, sigma_cr);
   } else {
     dec = decompose(g);
-    if (std::none_of(dec.pairs.begin(), dec.pairs.end(),
-                     [](const CornerPair& p) { return !p.free_arm; }))
-      throw GeometryError{"section",
-                          "no corner held by two attached walls (only flat walls or "
-                          "free flanges): the section has no progressive folding "
-                          "mechanism; close it into a cell"};
-    std::vector<PairTerms> terms;
-    terms.reserve(dec.pairs.size());
-    for (const auto& p : dec.pairs) {
-      const auto& c = p.coefficients;
-      terms.push_back({&p,
-                       std::isfinite(c.a3) ? 2 * std::sqrt(c.a1 * c.a3 * p.M0 * p.N0 / 4) : kInf,
-                       c.a4 * p.N0 / 4});
-    }
-    double beta = 0;  // stationary hinge lines: 2 pi M0 per unit length, theory.md §1.3
-    for (const auto& w : g.walls)
-      beta += 2 * pi * (w.plies * w.hinge_thickness * w.hinge_thickness / 4) * w.length;
-    // A compacted fold adds n mean ply thicknesses to the stack (docs/derivations.md §2.7): each
-    // ply folds about its own mid-surface (§2.6), so a spot-welded flange pair stacks like its
-    // plies, not like one wall twice as thick.
-    double ply_length = 0;
-    for (const auto& w : g.walls) ply_length += w.plies * w.length;
-    const double stack = opt.folding.stack_thicknesses_per_fold * props.area / ply_length;
-    modes = search_modes(terms, int(g.walls.size()), beta, stack);
-    if (!std::isfinite(modes.specific_force))
-      throw GeometryError{"section", "no compatible folding pattern found"};
+    double stack = 0;
+    modes = fold_pattern(g, dec, props, opt.folding, &stack);
     const double H = modes.H;
     r.fold_half_length = H;
     r.stack_height_per_fold = stack;

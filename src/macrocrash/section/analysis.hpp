@@ -147,6 +147,11 @@ struct SectionResult {
 SectionResult analyse(const SectionSpec& spec, const material::Material& mat,
                       const AnalysisOptions& options);
 
+// The fold half-length H of a non-circular section alone, without its forces: the design
+// checks solve their fixes on the changed section with it, since H follows the geometry a fix
+// changes. Throws GeometryError as analyse() does.
+double fold_half_length(const SectionSpec& spec, const FoldingConstants& folding);
+
 // Instantaneous crushing force (kN) and absorbed energy (J) at crush `delta` (mm), for the
 // static material (multiply by a rate factor for dynamic use).
 struct ForceEnergy {

@@ -352,6 +352,9 @@ WallGraph build_wall_graph(const SectionSpec& spec) {
 
   // 6. Spot welds must lie on multi-ply walls.
   std::vector<double> pitch(walls_in.size(), 0.0);
+  // Which weld line set each wall's pitch: a second line on the same flange is refused, not
+  // taken in place of the first (the last one silently won).
+  std::vector<int> welded_by(walls_in.size(), -1);
   const auto welds = shape_spotwelds(spec);
   for (std::size_t w = 0; w < welds.size(); ++w) {
     const auto& sw = welds[w];
@@ -371,6 +374,13 @@ WallGraph build_wall_graph(const SectionSpec& spec) {
                             fmt::format("the weld line {}-{} runs along a single wall: "
                                         "spot welds join two coincident flanges",
                                         fmt_point(a), fmt_point(b))};
+      if (welded_by[e] >= 0)
+        throw GeometryError{
+            where_weld(),
+            fmt::format("the weld line {}-{} welds the flange {}-{} that "
+                        "spotwelds[{}] already welds: one weld line per flange",
+                        fmt_point(a), fmt_point(b), fmt_point(p), fmt_point(q), welded_by[e])};
+      welded_by[e] = int(w);
       pitch[e] = sw.pitch;
       covered += (q - p).norm();
     }
