@@ -260,6 +260,68 @@ double interpolate(const std::array<double, FoldingMomentTable::kIntervals + 1>&
 }
 }  // namespace
 
+// Kecman's collapse moment of a box or multicell section about axis k (docs/derivations.md §9.2):
+// each panel of the compression flange between two webs buckles on its own, so it carries yield
+// over its own von Karman effective width; every other wall is fully plastic. The stress block
+// is the least over trial neutral axes c of D(c) = sigma_y sum t |d - c| ds over the effective
+// material (its minimum is the force balance, and where the balance would lie beyond the section
+// the tension flange holds the axis and carries the compression partly yielded). Both extremes
+// are tried as the compressed one; the lesser moment is the section's.
+double kecman_collapse_moment(const std::vector<WallSegment>& walls, int k, double E, double nu,
+                              double sy) {
+  const auto [lo, hi] = extent(walls, k);
+  const double flange_tolerance = 1e-9 * std::max(hi - lo, 1.0);
+  const double plate_buckling = 4 * std::numbers::pi * std::numbers::pi * E / (12 * (1 - nu * nu));
+  double least = std::numeric_limits<double>::infinity();
+  for (const double compressed : {hi, lo}) {
+    struct Strip {
+      double da, db, area;  // ends across the axis, effective material area
+    };
+    std::vector<Strip> strips;
+    for (const auto& w : walls) {
+      const double da = wall_coordinate(w, k, false), db = wall_coordinate(w, k, true);
+      const double length = std::hypot(w.yb - w.ya, w.zb - w.za);
+      double effective = 1;
+      const bool in_compression_flange = std::abs(da - compressed) < flange_tolerance &&
+                                         std::abs(db - compressed) < flange_tolerance;
+      if (in_compression_flange) {
+        // The wall graph splits the flange where a web meets it, so a flange wall is one panel.
+        const double sigma_c = plate_buckling * (w.thickness / length) * (w.thickness / length);
+        effective = std::min(1.0, std::sqrt(sigma_c / sy));
+      }
+      strips.push_back({da, db, effective * length * w.thickness});
+    }
+    // Effective material above the line d = c (walls partly above it by their fraction); the
+    // weighted median of d, where as much lies above as below, is the neutral axis. A flange on
+    // the line counts on neither side, so bisection settles on it when it carries the balance.
+    auto area_above = [&](double c, double sign) {
+      double a = 0;
+      for (const auto& s : strips) {
+        const double q0 = sign * (s.da - c), q1 = sign * (s.db - c);
+        if (q0 <= 0 && q1 <= 0) continue;
+        a += q0 >= 0 && q1 >= 0 ? s.area : s.area * std::max(q0, q1) / std::abs(q0 - q1);
+      }
+      return a;
+    };
+    double from = lo, to = hi;
+    for (int it = 0; it < 100; ++it) {
+      const double mid = 0.5 * (from + to);
+      (area_above(mid, 1) > area_above(mid, -1) ? from : to) = mid;
+    }
+    const double c = 0.5 * (from + to);
+    double D = 0;
+    for (const auto& s : strips) {
+      const double da = s.da - c, db = s.db - c;
+      const double mean_abs = da * db >= 0
+                                  ? 0.5 * std::abs(da + db)
+                                  : (da * da + db * db) / (2 * (std::abs(da) + std::abs(db)));
+      D += s.area * mean_abs;
+    }
+    least = std::min(least, sy * D);
+  }
+  return least;
+}
+
 std::array<double, 2> FoldingMomentTable::at(double theta, int curve_y, int curve_z) const {
   const TablePlace where = place(theta);
   return {interpolate(moment[std::size_t(curve_y)], where),
@@ -742,15 +804,9 @@ SuperBeamProperties section_characteristics(const section::SectionSpec& spec,
     double peak = Mp;
     if (spec.shape == Shape::rectangle || spec.shape == Shape::multicell) {
       // Kecman (1983) rule: an elastically buckling compression flange carries yield over its
-      // effective width (von Karman), the rest is fully plastic (theory.md §2.1).
-      const double a = k == 0 ? spec.width : spec.height, b = depth, t = spec.thickness;
-      const double sc = 4 * std::numbers::pi * std::numbers::pi * m.E / (12 * (1 - m.nu * m.nu)) *
-                        (t / a) * (t / a);
-      const double ae = sc < sy ? a * std::sqrt(sc / sy) : a;
-      const double z = (2 * b + a - ae) / 4;  // neutral axis from the compression flange
-      peak = sy * t * (ae * z + z * z + (b - z) * (b - z) + a * (b - z));
-      if (spec.shape == Shape::multicell)
-        peak = std::min(Mp, peak * Mp / (sy * t * (a * b + b * b / 2)));
+      // effective width (von Karman), per panel between webs; the rest is fully plastic
+      // (theory.md §2.1, docs/derivations.md §9.2).
+      peak = std::min(Mp, kecman_collapse_moment(walls, k, m.E, m.nu, sy));
     } else {
       // Other shapes: the fraction of the section that the axial peak finds effective.
       peak = Mp * std::min(1.0, r.peak_force / (sy * r.area));
