@@ -219,6 +219,7 @@ BeamSection thin_walled_section(const section::SectionSpec& spec) {
     const double za = w.za - zc, zb = w.zb - zc, ya = w.ya - yc, yb = w.yb - yc;
     s.Iy += a * (za * za + za * zb + zb * zb) / 3;
     s.Iz += a * (ya * ya + ya * yb + yb * yb) / 3;
+    s.Iyz += a * (2 * ya * za + ya * zb + yb * za + 2 * yb * zb) / 6;
     // A wall carries the shear along its own direction: its area times the square of the
     // direction's component (a box's webs for the shear across its flanges; docs/derivations.md
     // §8, "Shear flexibility").
@@ -239,6 +240,30 @@ BeamSection thin_walled_section(const section::SectionSpec& spec) {
   s.J = torsion.J;
   s.Zt = torsion.Zt;
   return s;
+}
+
+BeamSection principal_thin_walled_section(const section::SectionSpec& spec) {
+  BeamSection s = thin_walled_section(spec);
+  // Sections drawn symmetric about y or z have Iyz at round-off; a square has every axis
+  // principal, so only a product of inertia that matters against Iy + Iz turns the section.
+  if (spec.shape != section::Shape::walls || std::abs(s.Iyz) <= 1e-6 * (s.Iy + s.Iz)) return s;
+  // Coordinates on axes turned by phi: y' = y cos + z sin, z' = -y sin + z cos, whose product of
+  // inertia (Iy - Iz) sin(2 phi) / 2 + Iyz cos(2 phi) vanishes at tan(2 phi) = 2 Iyz / (Iz - Iy).
+  const double phi = 0.5 * std::atan2(2 * s.Iyz, s.Iz - s.Iy);
+  const double c = std::cos(phi), sn = std::sin(phi);
+  auto turn = [&](const section::Point& p) {
+    return section::Point(p.x() * c + p.y() * sn, -p.x() * sn + p.y() * c);
+  };
+  section::SectionSpec turned = spec;
+  for (auto& line : turned.polylines)
+    for (auto& p : line.points) p = turn(p);
+  for (auto& weld : turned.spotwelds) {
+    weld.a = turn(weld.a);
+    weld.b = turn(weld.b);
+  }
+  BeamSection principal = thin_walled_section(turned);
+  principal.principal_angle = phi;
+  return principal;
 }
 
 }  // namespace macrocrash::model

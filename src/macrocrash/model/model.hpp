@@ -47,8 +47,13 @@ struct BeamSection {
   std::string shape;  // solid_rectangle, solid_circle, generic or a thin-walled shape name
   int material = -1;  // index into Model::materials
   double area = 0, Iy = 0, Iz = 0, J = 0;  // mm^2, mm^4 (Iy = integral of z^2 dA)
-  double Zy = 0, Zz = 0;                   // plastic section moduli, mm^3 (My_p = yield * Zy)
-  double Zt = 0;                           // torsional plastic modulus, mm^3 (T_p = tau_y * Zt)
+  double Iyz = 0;                          // mm^4, integral of y z dA (0 on principal axes)
+  // rad: a walls section not given on its principal axes is turned onto them (its geometry by
+  // -principal_angle), and its elements' section frames by +principal_angle about their axes,
+  // so that the section in space is the one given (docs/model-file.md, "walls").
+  double principal_angle = 0;
+  double Zy = 0, Zz = 0;  // plastic section moduli, mm^3 (My_p = yield * Zy)
+  double Zt = 0;          // torsional plastic modulus, mm^3 (T_p = tau_y * Zt)
   // Shear areas, mm^2, for a shear force along local y and along z (thin walls: the walls'
   // area projected on that direction; solids get theirs from the material's nu at assembly).
   // 0: rigid in shear.

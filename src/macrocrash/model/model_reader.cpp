@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <numbers>
 #include <set>
 
 #include "macrocrash/core/yaml_input.hpp"
@@ -315,7 +316,7 @@ class ModelReader {
       } else {
         const section::SectionSpec spec = section::read_section_map(in_, s, key, {"material"});
         section::check_section_geometry(in_, s, key, spec);
-        b = thin_walled_section(spec);
+        b = principal_thin_walled_section(spec);
       }
       b.name = name;
       b.material = index_of(in_.require(s, key, "material"), key + ".material",
@@ -499,6 +500,14 @@ class ModelReader {
                    model_.material_names[std::size_t(b.material)] + "', section '" + a.name +
                    "' of '" + model_.material_names[std::size_t(a.material)] +
                    "': a tapered member is one material");
+    // Both ends' geometry is on their principal axes; one element frame serves both only when
+    // they were turned alike.
+    if (std::abs(a.principal_angle - b.principal_angle) > 1e-9)
+      in_.fail(se, field,
+               fmt::format("sections '{}' and '{}' have their principal axes at {:.4f} and {:.4f} "
+                           "degrees from local y: a tapered member keeps one section frame",
+                           a.name, b.name, a.principal_angle * 180 / std::numbers::pi,
+                           b.principal_angle * 180 / std::numbers::pi));
     const std::string difference = section::topology_difference(*a.thin_walled, *b.thin_walled);
     if (!difference.empty())
       in_.fail(se, field,
@@ -547,6 +556,16 @@ class ModelReader {
       s.orientation = std::abs(axis.z()) < 0.99 ? Vec3::UnitZ() : Vec3::UnitY();
     } else if (axis.cross(s.orientation).norm() < 1e-6) {
       in_.fail(e["orientation"], key + ".orientation", "is parallel to the element axis");
+    }
+    // A section turned onto its principal axes turns the element's section frame with it, so
+    // that the bending stiffness, laws and outline are the section's as given in space.
+    if (s.section >= 0) {
+      const double phi = model_.sections[std::size_t(s.section)].principal_angle;
+      if (phi != 0) {
+        const Vec3 z = (s.orientation - s.orientation.dot(axis) * axis).normalized();
+        const Vec3 y = z.cross(axis);
+        s.orientation = std::cos(phi) * z - std::sin(phi) * y;
+      }
     }
   }
 
