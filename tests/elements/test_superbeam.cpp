@@ -497,6 +497,76 @@ TEST(SuperBeam, FoldingMomentOfTheBoxMatchesTheMechanismByHand) {
   EXPECT_LT(by_hand[3], 0.7 * p.peak_moment[0]);
 }
 
+// Kecman's collapse moment by hand (docs/derivations.md §9.2, eq. 9.2k): a box of flange width a
+// and depth b with n_webs webs, the compression flange's panels between them (width a / (n_webs -
+// 1) each) carrying yield over their von Karman widths; the neutral axis at z from the
+// compression flange by force balance, held at the tension flange (z = b) when the balance would
+// lie beyond it.
+double kecman_by_hand(double a, double b, double t, int n_webs, const material::Material& m) {
+  const double panel = a / (n_webs - 1);
+  const double sigma_c = 4 * pi * pi * m.E / (12 * (1 - m.nu * m.nu)) * (t / panel) * (t / panel);
+  const double ae = a * std::min(1.0, std::sqrt(sigma_c / m.yield));
+  const double n = n_webs;
+  const double z = std::min(b, (n * b + a - ae) / (2 * n));
+  return m.yield * t * (ae * z + n * z * z / 2 + n * (b - z) * (b - z) / 2 + a * (b - z));
+}
+
+TEST(SuperBeam, KecmanCollapseMomentOfWideBoxesHoldsTheNeutralAxisAtTheTensionFlange) {
+  // W x 40 x 1 boxes, yield 250 MPa: the flange's effective width a_e = 55.1 mm is the same for
+  // every W, so the collapse moment cannot fall as W grows. From W = 2b + a_e = 135 mm on, the
+  // balance would put the neutral axis beyond the tension flange; it stays on it and the moment
+  // is sigma_y t (a_e b + b^2) = 951 kN*mm (before: 820, 101 and |-1242| at 200, 300, 400 mm).
+  const material::Material mat = mild_steel(false);
+  double previous = 0;
+  for (double W : {100.0, 135.0, 200.0, 300.0, 400.0}) {
+    const auto p = characteristics(rectangle(W, 40, 1.0), mat);
+    const double by_hand = kecman_by_hand(W, 40, 1.0, 2, mat);
+    std::printf("measured: %g x 40 x 1 collapse moment %.1f, by hand %.1f kN*mm\n", W,
+                p.peak_moment[0], by_hand);
+    EXPECT_NEAR(p.peak_moment[0] / by_hand, 1.0, 1e-6) << W;
+    EXPECT_GE(p.peak_moment[0], previous * (1 - 1e-9)) << W;
+    previous = p.peak_moment[0];
+  }
+  EXPECT_NEAR(characteristics(rectangle(100, 40, 1.0), mat).peak_moment[0], 913.0, 0.5);
+  const double ae = 55.1, wide = 0.25 * 1.0 * (ae * 40 + 40 * 40);
+  EXPECT_NEAR(characteristics(rectangle(400, 40, 1.0), mat).peak_moment[0] / wide, 1.0, 2e-3);
+  // 150 x 40 x 1.5 at 1200 MPa: a_e = 37.7 mm, the axis on the tension flange,
+  // 1.8 (37.7 x 40 + 1600) = 5594 kN*mm (before: 5360, 4 % low).
+  material::Material strong = mat;
+  strong.yield = 1.2;
+  const auto p = characteristics(rectangle(150, 40, 1.5), strong);
+  EXPECT_NEAR(p.peak_moment[0] / kecman_by_hand(150, 40, 1.5, 2, strong), 1.0, 1e-6);
+  EXPECT_NEAR(p.peak_moment[0], 5594, 3);
+}
+
+TEST(SuperBeam, KecmanCollapseMomentOfMulticellsTakesEachPanelBetweenWebs) {
+  // 120 x 40 x 1.5, cells [3, 1]: each 40 mm panel has sigma_c = 1067 MPa > yield, so the
+  // flange is compact and the collapse moment is sigma_y Z = 0.25 (2 x 120 x 1.5 x 20 + 4 x 1.5
+  // x 20^2) = 2400 kN*mm (before: 2006, the 120 mm flange taken as one plate). 200 x 40 x 1,
+  // cells [4, 1]: 50 mm panels, 304 MPa, compact: 2500 kN*mm (before: 930). 300 x 40 x 1, cells
+  // [2, 1]: 150 mm panels buckle (a_e = 2 x 55.1 mm), three webs, the axis on the tension
+  // flange: 0.25 (110.2 x 40 + 3 x 40^2 / 2) = 1702 kN*mm.
+  const material::Material mat = mild_steel(false);
+  struct Case {
+    double a, b, t;
+    int cells, webs;
+    double expected;
+  };
+  for (const Case& c : {Case{120, 40, 1.5, 3, 4, 2400}, Case{200, 40, 1.0, 4, 5, 2500},
+                        Case{300, 40, 1.0, 2, 3, 1702}}) {
+    section::SectionSpec spec = rectangle(c.a, c.b, c.t);
+    spec.shape = section::Shape::multicell;
+    spec.cells_x = c.cells;
+    spec.cells_y = 1;
+    const auto p = characteristics(spec, mat);
+    const double by_hand = kecman_by_hand(c.a, c.b, c.t, c.webs, mat);
+    std::printf("measured: multicell %g x %g x %g [%d, 1] collapse moment %.1f, by hand %.1f\n",
+                c.a, c.b, c.t, c.cells, p.peak_moment[0], by_hand);
+    EXPECT_NEAR(p.peak_moment[0] / by_hand, 1.0, 1e-6) << c.a;
+    EXPECT_NEAR(p.peak_moment[0] / c.expected, 1.0, 2e-3) << c.a;
+  }
+}
+
 TEST(SuperBeam, FoldingMomentFallsContinuouslyForEverySectionKind) {
   // Continuous and non-increasing in the hinge rotation from the collapse moment on (eq. 9.2h):
   // the folds only soften, a closed fold keeps its hinges' resistance, and the pivot moves
@@ -858,6 +928,67 @@ TEST(SuperBeam, BendingMomentThenAxialLoadShowsReducedCapacity) {
   EXPECT_NEAR(moment_at_max / (0.6 * Mc), 1.0, 0.05);
   EXPECT_NEAR(max_N / (r.peak_force * std::sqrt(0.4)), 1.0, 0.05)
       << max_N << " kN vs " << r.peak_force * std::sqrt(0.4) << " kN";
+}
+
+// Tip deflection of a 400 mm cantilever of the 60 x 40 x 1.5 tube under 0.3 kN down (-z),
+// ramped over 20 ms and damped to rest, for the given section line and orientation.
+Vec3 tip_deflection_of_turned_tube(const std::string& section, const std::string& orientation) {
+  const auto m = testing::model_from(
+      "materials: {steel: {E: 210 GPa, nu: 0.3, density: 7850 kg/m^3, yield: 250 MPa}}\n"
+      "sections: {s: " +
+          section +
+          "}\n"
+          "nodes: {1: [0, 0, 0], 2: [400, 0, 0]}\n"
+          "members: [{nodes: [1, 2], type: superbeam, section: s, orientation: " +
+          orientation +
+          "}]\n"
+          "fixed: [{nodes: [1], dofs: all}]\n"
+          "loads: [{node: 2, force: [0, 0, -0.3], ramp: 20 ms}]\n"
+          "control: {end_time: 40 ms, damping: 0.5 /ms}\n",
+      "sb_turned_tube");
+  Simulation sim(m);
+  for_each_step(sim, 40, [] {});
+  const int tip = sim.node_index(2);
+  return sim.nodes().x[std::size_t(tip)] - Vec3(400, 0, 0);
+}
+
+TEST(SuperBeam, WallsSectionOffItsPrincipalAxesBendsAsTheTurnedRectangle) {
+  // The tube drawn as a closed walls polyline turned 30 degrees, with orientation [0, 0, 1],
+  // is the rectangle with orientation [0, -0.5, 0.866]: the walls section is carried on its
+  // principal axes and the element's frame turned by 30 degrees. By hand (Iy = 88000,
+  // Iz = 162000 mm^4, P L^3 / 3 E I on each principal axis): tip (u_y, u_z) = (0.0685, -0.307) mm
+  // in bending alone; shear flexibility adds a few per cent. Before: (0.000, -0.297), local y and
+  // z taken as principal.
+  const Vec3 rectangle_tip = tip_deflection_of_turned_tube(
+      "{shape: rectangle, width: 60, height: 40, thickness: 1.5, material: steel}",
+      "[0, -0.5, 0.866025]");
+  const Vec3 walls_tip = tip_deflection_of_turned_tube(
+      "{shape: walls, walls: [{points: [[35.980762, -2.320508], [15.980762, 32.320508], "
+      "[-35.980762, 2.320508], [-15.980762, -32.320508]], closed: true, thickness: 1.5}], "
+      "material: steel}",
+      "[0, 0, 1]");
+  std::printf("measured: turned tube tip rectangle (%.4f, %.4f), walls (%.4f, %.4f) mm\n",
+              rectangle_tip.y(), rectangle_tip.z(), walls_tip.y(), walls_tip.z());
+  EXPECT_NEAR(rectangle_tip.y() / 0.0685, 1.0, 0.06);
+  EXPECT_NEAR(rectangle_tip.z() / -0.307, 1.0, 0.06);
+  EXPECT_NEAR(walls_tip.y() / rectangle_tip.y(), 1.0, 0.01);
+  EXPECT_NEAR(walls_tip.z() / rectangle_tip.z(), 1.0, 0.01);
+  // The section as read: on its principal axes, 30 degrees from the given ones.
+  section::SectionSpec walls;
+  walls.shape = section::Shape::walls;
+  walls.polylines = {{{{35.980762, -2.320508},
+                       {15.980762, 32.320508},
+                       {-35.980762, 2.320508},
+                       {-15.980762, -32.320508}},
+                      true,
+                      {1.5, 1.5, 1.5, 1.5}}};
+  const auto turned = model::principal_thin_walled_section(walls);
+  EXPECT_NEAR(turned.principal_angle * 180 / pi, 30.0, 1e-4);
+  EXPECT_NEAR(turned.Iz / 162000, 1.0, 1e-6);
+  EXPECT_NEAR(turned.Iy / 88000, 1.0, 1e-6);
+  EXPECT_LT(std::abs(turned.Iyz), 1e-9 * turned.Iz);
+  EXPECT_NEAR(model::thin_walled_section(walls).Iyz, 0.5 * std::sin(pi / 3) * (162000 - 88000),
+              1e-3 * 88000);
 }
 
 // The 54 x 54 x 1.4 box drawn as two open polylines (sbtw of issue 9): the same closed cell.
