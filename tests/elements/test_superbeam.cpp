@@ -676,7 +676,10 @@ TEST(SuperBeam, AsymmetricSectionsFoldTheSideTheirMomentCompresses) {
         law(10, !side), run.at30, law(30, side), law(30, !side));
     EXPECT_NEAR(run.at10 / law(10, side), 1.0, 0.03);
     EXPECT_NEAR(run.at30 / law(30, side), 1.0, 0.03);
-    EXPECT_GT(std::abs(law(10, true) / law(10, false) - 1), 0.1);
+    // The flanged box's flange off both axes gives it a product of inertia, so it is carried on
+    // its principal axes (docs/model-file.md, walls): about them its two sides differ by 8.6 %
+    // at 10 degrees (about the drawn axes, before, by more than 10 %).
+    EXPECT_GT(std::abs(law(10, true) / law(10, false) - 1), 0.05);
   }
 }
 
