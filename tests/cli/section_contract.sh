@@ -305,4 +305,23 @@ physics("flow-stress-between-yield-and-curve-end", [flow], lambda:
 PY
 )
 
+# --csv - writes the curve to standard output, as --json - writes the results (it wrote a file
+# named "-"); both to standard output at once is refused.
+mkdir -p "$WORK/csv-stdout"
+(cd "$WORK/csv-stdout" && "$BIN" section "$TUBE" --crush 100mm --csv - --curve-points 4 >out.csv 2>err)
+rc=$?
+if [ $rc -eq 0 ] && [ ! -e "$WORK/csv-stdout/-" ] && [ "$(head -1 "$WORK/csv-stdout/out.csv")" = "crush_mm,force_kN,energy_kJ" ] &&
+  [ "$(wc -l <"$WORK/csv-stdout/out.csv")" -eq 5 ]; then
+  ok csv-to-stdout
+else
+  fail csv-to-stdout "rc $rc: $(snippet "$WORK/csv-stdout/out.csv")"
+fi
+(cd "$WORK/csv-stdout" && "$BIN" section "$TUBE" --crush 100mm --csv - --json - >out2 2>err2)
+rc=$?
+if [ $rc -eq 2 ] && [ ! -s "$WORK/csv-stdout/out2" ] && [ "$(wc -l <"$WORK/csv-stdout/err2")" -eq 1 ]; then
+  ok csv-and-json-both-to-stdout-refused
+else
+  fail csv-and-json-both-to-stdout-refused "rc $rc: $(snippet "$WORK/csv-stdout/err2")"
+fi
+
 finish

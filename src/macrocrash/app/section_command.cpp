@@ -66,10 +66,14 @@ int run_section(const SectionArgs& a) {
     if (!a.csv.empty() && !opt.crush)
       throw InputError{"command line", 0, 0, "--csv", "the force-crush curve needs --crush"};
     opt.curve_points = a.csv.empty() ? 0 : a.curve_points;
+    if (a.csv == "-" && a.json == "-")
+      throw InputError{"command line", 0, 0, "--csv",
+                       "'-' (standard output) is taken by --json -: write one of them to a file"};
     if (input.spec.name.empty()) input.spec.name = a.file;
     const auto result = section::analyse(input.spec, input.material, opt);
     std::vector<output::FileContent> files;
-    if (!a.csv.empty()) files.push_back({a.csv, section::curve_csv(result)});
+    // "-" is standard output, as for --json (it wrote a file named "-").
+    if (!a.csv.empty() && a.csv != "-") files.push_back({a.csv, section::curve_csv(result)});
     if (!a.json.empty() && a.json != "-")
       files.push_back({a.json, json_text(section::to_json(result)) + "\n"});
     try {
@@ -80,6 +84,8 @@ int run_section(const SectionArgs& a) {
     }
     if (a.json == "-")
       std::cout << json_text(section::to_json(result)) << "\n";
+    else if (a.csv == "-")
+      std::cout << section::curve_csv(result);
     else
       std::cout << section::text_report(result);
     return 0;
@@ -116,7 +122,9 @@ void add_section_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--mass", args->mass, "striking mass; with --velocity gives the stop distance");
   cmd->add_option("--length", args->length, "member length for the global buckling checks");
   cmd->add_option("--json", args->json, "write the results as JSON to PATH, or '-' for stdout");
-  cmd->add_option("--csv", args->csv, "write the force-crush curve (crush_mm,force_kN,energy_kJ)");
+  cmd->add_option(
+      "--csv", args->csv,
+      "write the force-crush curve (crush_mm,force_kN,energy_kJ) to PATH, or '-' for stdout");
   cmd->add_option("--curve-points", args->curve_points, "points of the force-crush curve")
       ->check(CLI::Range(2, 1000000));
   cmd->callback([args, &exit_code] { exit_code = run_section(*args); });
