@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -362,6 +363,23 @@ TEST(CentralAngle, EquilateralTriangleCornersAreAllAlike) {
   s.thickness = 1.5;
   const auto r = section::analyse(s, testing::mild_steel_250(), {});
   EXPECT_EQ(count_of(r, "central angle"), 0);
+}
+
+// The text report's SFE table gives every arm's thickness where they differ, as JSON does: a
+// hat's two T-junctions, mirror images of each other, read 1.50 and 3.00 (the first listed
+// wall's, the web's at one and the welded flange pair's at the other).
+TEST(TextReport, AJunctionsArmsOfDifferentThicknessAreAllShown) {
+  const auto r = section::analyse(hat(20), testing::mild_steel_250(), {});
+  const std::string text = section::text_report(r);
+  int junctions = 0;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("T-junction") != std::string::npos) {
+      ++junctions;
+      EXPECT_NE(line.find("3.00"), std::string::npos) << line;
+      EXPECT_NE(line.find("1.50/"), std::string::npos) << line;
+    }
+  EXPECT_EQ(junctions, 2) << text;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace macrocrash::section {
 
 nlohmann::json to_json(const SectionResult& r) {
@@ -110,14 +112,20 @@ std::string text_report(const SectionResult& r) {
     s += "\n";
   }
   if (!r.sfe.empty()) {
-    s += fmt::format("{:>4} {:<15} {:>16} {:>18} {:>7} {:>7} {:>7} {:<11} {:>9}\n", "SFE", "kind",
+    s += fmt::format("{:>4} {:<15} {:>16} {:>18} {:>14} {:>7} {:>7} {:<11} {:>9}\n", "SFE", "kind",
                      "angle [deg]", "arms [mm]", "t [mm]", "H [mm]", "r [mm]", "mode", "Pm [kN]");
     for (const auto& e : r.sfe) {
-      std::string angles, arms;
+      std::string angles, arms, thicknesses;
       for (double a : e.angles_deg) angles += fmt::format("{}{:.0f}", angles.empty() ? "" : "/", a);
       for (double a : e.arm_lengths) arms += fmt::format("{}{:.1f}", arms.empty() ? "" : "/", a);
-      s += fmt::format("{:>4} {:<15} {:>16} {:>18} {:>7.2f} {:>7.2f} {:>7.2f} {:<11} {:>9.2f}\n",
-                       e.node + 1, e.kind, angles, arms, e.thickness[0], e.H, e.r, e.mode,
+      // Each arm's, as the arms (a junction's flange pair is thicker than its webs); one figure
+      // when they are all equal.
+      const bool equal = std::all_of(e.thickness.begin(), e.thickness.end(),
+                                     [&](double t) { return t == e.thickness.front(); });
+      for (std::size_t k = 0; k < (equal ? std::size_t(1) : e.thickness.size()); ++k)
+        thicknesses += fmt::format("{}{:.2f}", k == 0 ? "" : "/", e.thickness[k]);
+      s += fmt::format("{:>4} {:<15} {:>16} {:>18} {:>14} {:>7.2f} {:>7.2f} {:<11} {:>9.2f}\n",
+                       e.node + 1, e.kind, angles, arms, thicknesses, e.H, e.r, e.mode,
                        e.mean_force);
     }
     s += "\n";
