@@ -383,4 +383,19 @@ TEST(StrokeCheck, StrikerWithinTheUsefulStrokeStops) {
   EXPECT_EQ(section::to_json(r).at("bottoms_out"), false);
 }
 
+// Beyond 14 walls the folding pattern is searched, not enumerated: single flips from two starts
+// stopped in local minima that depended on the order of the walls, so a 90 x 60 grid of 3 x 2
+// cells folded at 150.5 kN and the same grid turned a quarter (60 x 90, 2 x 3 cells) at 157.3 kN
+// (a review). With the iterated search both find the same, cheaper pattern.
+TEST(ModeSearch, AGridOfManyCellsFoldsTheSameTurnedAQuarter) {
+  const auto& m = mild_steel_250();
+  const auto a = section::analyse(multicell(90, 60, 1.5, 3, 2), m, {});
+  const auto b = section::analyse(multicell(60, 90, 1.5, 2, 3), m, {});
+  std::printf("measured: 3 x 2 cells %.4f kN, turned %.4f kN (single flips: 150.52, 157.27)\n",
+              a.mean_force, b.mean_force);
+  EXPECT_NEAR(b.mean_force / a.mean_force, 1.0, 1e-9);
+  EXPECT_NEAR(b.fold_half_length / a.fold_half_length, 1.0, 1e-9);
+  EXPECT_LT(a.mean_force, 150.5);  // the single flips' pattern was not the cheapest
+}
+
 }  // namespace

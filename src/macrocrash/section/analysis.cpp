@@ -116,11 +116,7 @@ ModeSearch search_modes(const std::vector<PairTerms>& pairs, int n_walls, double
     }
     return best;
   }
-  std::vector<std::vector<int>> starts{std::vector<int>(n_walls, 1)};
-  std::vector<int> alt(n_walls);
-  for (int w = 0; w < n_walls; ++w) alt[w] = w % 2 ? -1 : 1;
-  starts.push_back(alt);
-  for (auto start : starts) {
+  auto descend = [&](std::vector<int> start) {
     double current = evaluate(start);
     for (bool improved = true; improved;) {
       improved = false;
@@ -135,6 +131,32 @@ ModeSearch search_modes(const std::vector<PairTerms>& pairs, int n_walls, double
         }
       }
     }
+  };
+  std::vector<std::vector<int>> starts{std::vector<int>(n_walls, 1)};
+  std::vector<int> alt(n_walls);
+  for (int w = 0; w < n_walls; ++w) alt[w] = w % 2 ? -1 : 1;
+  starts.push_back(alt);
+  for (const auto& start : starts) descend(start);
+  // Single flips stop in a local minimum that depended on the order the walls were listed in:
+  // a 90 x 60 grid of 3 x 2 cells folded at 150.5 kN, the same grid turned a quarter at 157.3
+  // (a review). So from the best pattern every wall, and every two walls that meet at a corner,
+  // are flipped and descended from again, until a whole round finds nothing cheaper (iterated
+  // local search; each evaluation is a few microseconds).
+  for (int round = 0; round < 8; ++round) {
+    const double before = best.specific_force;
+    const std::vector<int> centre = best.wall_sign;
+    for (int w = 0; w < n_walls; ++w) {
+      std::vector<int> kicked = centre;
+      kicked[std::size_t(w)] = -kicked[std::size_t(w)];
+      descend(kicked);
+    }
+    for (const PairTerms& t : pairs) {
+      std::vector<int> kicked = centre;
+      kicked[std::size_t(t.pair->wall_i)] = -kicked[std::size_t(t.pair->wall_i)];
+      kicked[std::size_t(t.pair->wall_j)] = -kicked[std::size_t(t.pair->wall_j)];
+      descend(kicked);
+    }
+    if (!(best.specific_force < before - 1e-12 * std::abs(before))) break;
   }
   return best;
 }
