@@ -1283,6 +1283,8 @@ class ModelReader {
       Joint joint;
       joint.name =
           j["name"] ? in_.string(j["name"], key + ".name") : "joint_" + std::to_string(i + 1);
+      if (joint.name.empty())
+        in_.fail(j["name"], key + ".name", "is empty (give the joint a name)");
       // The summary's joints are keyed by name.
       if (!names.insert(joint.name).second)
         in_.fail(j["name"] ? j["name"] : j, key + ".name", "duplicate joint name");
@@ -1329,6 +1331,13 @@ class ModelReader {
         if (first->nodes.size() != 2)
           in_.fail(l, key + ".legs",
                    "element " + std::to_string(leg.id) + " is not a two-node member");
+        // A leg rides on the core through its end's offset, which springs do not carry: a
+        // spring leg lost its arm and pulled from the core node instead (a review).
+        if (first->type != ElementType::beam && first->type != ElementType::superbeam)
+          in_.fail(l, key + ".legs",
+                   "element " + std::to_string(leg.id) +
+                       " is a spring: a joint's legs are beams or superbeams (give the spring "
+                       "its own node on a leg, or on the core node)");
         const std::vector<int> chain = leg.member ? leg.member->elements : std::vector<int>{leg.id};
         const std::array<int, 2> ends = leg.member
                                             ? leg.member->end_nodes
