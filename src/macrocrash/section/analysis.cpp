@@ -142,7 +142,10 @@ ModeSearch search_modes(const std::vector<PairTerms>& pairs, int n_walls, double
   // (a review). So from the best pattern every wall, and every two walls that meet at a corner,
   // are flipped and descended from again, until a whole round finds nothing cheaper (iterated
   // local search; each evaluation is a few microseconds).
-  for (int round = 0; round < 8; ++round) {
+  // The kicks cost about n^2 descents: they are for sections of up to 40 walls (a 4 x 4 grid);
+  // a 20 x 20 grid's 840 walls keep the single flips (it ran for minutes).
+  constexpr int kKickedUpTo = 40;
+  for (int round = 0; round < (n_walls <= kKickedUpTo ? 8 : 0); ++round) {
     const double before = best.specific_force;
     const std::vector<int> centre = best.wall_sign;
     for (int w = 0; w < n_walls; ++w) {
