@@ -149,35 +149,33 @@ int run(const RunArgs& a) {
       const solver::Energies e = row ? history.record(*sim) : sim->energies();
       largest_balance_error = std::max(largest_balance_error, e.balance_error);
       if (row) next_history += history_interval;
-      {
-        // Central differences near their limit show up to 1 / (1 - (w dt / 2)^2) ~ 5 times the
-        // true kinetic energy in the mean of the half steps; ten times all the energy the run
-        // was given is a runaway that the balance (whose potential grows to match) misses.
-        // The step's second half is booked with the next step: a kinematic wall's impulse at
-        // that step (a moving wall meeting a slow mass) is in the kinetic energy already.
-        const double given = std::abs(e.initial) + std::abs(e.external_work) + std::abs(e.wall) +
-                             std::abs(e.friction) + e.pending;
-        // (Not at t = 0: the work of the impulse that starts a prescribed velocity is booked
-        // with the first step.)
-        // A microjoule floor keeps the first steps of a ramped load, whose work the ledger
-        // books half a step late, from looking like growth.
-        if (sim->steps() > 0 && e.kinetic > 10 * given + 1e-6)
-          throw solver::UnstableRun{fmt::format(
-              "unstable at t = {:.6g} ms: the kinetic energy {:.4g} J is more than ten times all "
-              "the energy the run was given ({:.4g} J): velocities grow from step to step "
-              "(the time step is above the stable limit), fastest {}",
-              t, e.kinetic, given, sim->fastest_node())};
-        if (e.balance_error > m.control.energy_error_limit)
-          throw solver::UnstableRun{fmt::format(
-              "unstable at t = {:.6g} ms: the energy balance error {:.3g} % exceeds "
-              "control.energy_error_limit = {:.3g} % (runaway energy, or a step too long to "
-              "follow what the model does: try a smaller control.dt_scale{}), fastest {}",
-              t, 100 * e.balance_error, 100 * m.control.energy_error_limit,
-              // Multi-rate stepping biases the ledger by a share of the strain energy
-              // (derivations §6): a slow elastic run can reach the limit without any runaway.
-              m.control.subcycling_levels > 0 ? ", or control.subcycling: false" : "",
-              sim->fastest_node())};
-      }
+      // Central differences near their limit show up to 1 / (1 - (w dt / 2)^2) ~ 5 times the
+      // true kinetic energy in the mean of the half steps; ten times all the energy the run
+      // was given is a runaway that the balance (whose potential grows to match) misses.
+      // The step's second half is booked with the next step: a kinematic wall's impulse at
+      // that step (a moving wall meeting a slow mass) is in the kinetic energy already.
+      const double given = std::abs(e.initial) + std::abs(e.external_work) + std::abs(e.wall) +
+                           std::abs(e.friction) + e.pending;
+      // (Not at t = 0: the work of the impulse that starts a prescribed velocity is booked
+      // with the first step.)
+      // A microjoule floor keeps the first steps of a ramped load, whose work the ledger
+      // books half a step late, from looking like growth.
+      if (sim->steps() > 0 && e.kinetic > 10 * given + 1e-6)
+        throw solver::UnstableRun{fmt::format(
+            "unstable at t = {:.6g} ms: the kinetic energy {:.4g} J is more than ten times all "
+            "the energy the run was given ({:.4g} J): velocities grow from step to step "
+            "(the time step is above the stable limit), fastest {}",
+            t, e.kinetic, given, sim->fastest_node())};
+      if (e.balance_error > m.control.energy_error_limit)
+        throw solver::UnstableRun{fmt::format(
+            "unstable at t = {:.6g} ms: the energy balance error {:.3g} % exceeds "
+            "control.energy_error_limit = {:.3g} % (runaway energy, or a step too long to "
+            "follow what the model does: try a smaller control.dt_scale{}), fastest {}",
+            t, 100 * e.balance_error, 100 * m.control.energy_error_limit,
+            // Multi-rate stepping biases the ledger by a share of the strain energy
+            // (derivations §6): a slow elastic run can reach the limit without any runaway.
+            m.control.subcycling_levels > 0 ? ", or control.subcycling: false" : "",
+            sim->fastest_node())};
       if (t >= next_state - eps || last) {
         states.write(*sim);
         next_state += state_interval;
@@ -209,7 +207,7 @@ int run(const RunArgs& a) {
   }
   info.wall_time_s = std::chrono::duration<double>(clock::now() - start).count();
   info.states = states.count();
-  info.max_balance_error = std::max(largest_balance_error, history.max_balance_error());
+  info.max_balance_error = largest_balance_error;  // every step, the history's rows among them
   info.bodies = history.body_extremes();
   info.wall_forces_cfc60 = history.wall_forces_cfc60();
   info.crash = history.crash_pulse();

@@ -160,7 +160,6 @@ solver::Energies HistoryRecorder::record(const solver::Simulation& sim) {
           "far out of range, or a runaway), fastest {}",
           sim.time(), k < header_.size() ? header_[k] : std::string("a history value"),
           sim.fastest_node())};
-  max_error_ = std::max(max_error_, e.balance_error);
   rows_.push_back(std::move(row));
   wall_impulses_.push_back(std::move(impulses));
   crash_.record(sim);

@@ -48,7 +48,6 @@ class HistoryRecorder {
   // (crash_pulse(), likewise) as its last columns when not empty.
   std::string csv(const std::vector<std::vector<double>>& wall_forces_cfc60,
                   const std::optional<CrashPulse>& crash) const;
-  double max_balance_error() const { return max_error_; }
   std::size_t rows() const { return rows_.size(); }
   const std::vector<BodyExtreme>& body_extremes() const { return bodies_; }
   // Per wall: the force as crash tests read it, kN at each row: the mean over each row's
@@ -72,7 +71,6 @@ class HistoryRecorder {
   std::vector<std::vector<double>> wall_impulses_;  // per row, per wall (N s)
   std::vector<std::string> wall_names_;
   CrashPulseRecorder crash_;
-  double max_error_ = 0;
 };
 
 // Writes DIR/states/state_NNNN.vtu and rewrites DIR/states.pvd to list every state so far.

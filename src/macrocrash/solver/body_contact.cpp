@@ -316,16 +316,21 @@ bool Simulation::note_skin_neighbours() {
     for (const std::size_t g : s.segments) {
       const ContactSegment& seg = segments_[g];
       const SegmentReach reach = segment_reach(g);
-      // (The mass first: most segments near a skin carry no lighter node.)
-      const double mass = lightest_free_node(s, seg);
-      if (mass < s.lightest_near && !box.apart(nodes_.x[seg.a], nodes_.x[seg.b],
-                                               seg.radius + skin_margin(box, reach.speed))) {
-        s.lightest_near = mass;
-        lighter = true;
-      }
+      lighter =
+          take_lighter_near(s, box, seg, seg.radius + skin_margin(box, reach.speed)) || lighter;
     }
   }
   return lighter;
+}
+
+bool Simulation::take_lighter_near(BodySkin& s, const SkinBox& box, const ContactSegment& seg,
+                                   double margin) const {
+  // The mass first: most segments near a skin carry no lighter node.
+  const double mass = lightest_free_node(s, seg);
+  if (!(mass < s.lightest_near) || box.apart(nodes_.x[seg.a], nodes_.x[seg.b], margin))
+    return false;
+  s.lightest_near = mass;
+  return true;
 }
 
 double Simulation::lightest_free_node(const BodySkin& s, const ContactSegment& seg) const {
@@ -506,13 +511,9 @@ std::pair<double, std::size_t> Simulation::member_contact(BodySkin& s, const Ski
       // in the box's own axes, so that the step does not depend on how the model is turned (by
       // the bounding boxes along the global axes, a car turned 30 degrees about [1, 1, 1] took a
       // 2 % shorter step and lost its symmetry).
-      if (box.apart(reach, seg.radius + skin_margin(box, reach.speed))) continue;
-      if (const double mass = lightest_free_node(s, seg);
-          mass < s.lightest_near && !box.apart(nodes_.x[seg.a], nodes_.x[seg.b],
-                                               seg.radius + skin_margin(box, reach.speed))) {
-        s.lightest_near = mass;
-        skin_neighbour_nearer_ = true;
-      }
+      const double margin = seg.radius + skin_margin(box, reach.speed);
+      if (box.apart(reach, margin)) continue;
+      if (take_lighter_near(s, box, seg, margin)) skin_neighbour_nearer_ = true;
     }
     if (box.apart(reach, seg.radius)) continue;
     const Vec3 xa = nodes_.x[seg.a], xb = nodes_.x[seg.b];

@@ -299,6 +299,10 @@ class Simulation {
   // The lightest of the segment's nodes the skin can move (the mass it meets there; infinity
   // when it can move neither: held, or the skin's own body).
   double lightest_free_node(const BodySkin& s, const ContactSegment& seg) const;
+  // Lowers s.lightest_near to that mass when the segment is within `margin` of the skin in its
+  // own axes; true when it did.
+  bool take_lighter_near(BodySkin& s, const SkinBox& box, const ContactSegment& seg,
+                         double margin) const;
   // The approach margin of segment `seg` to a skin: kSkinApproach, or four steps at the fastest
   // its nodes and the skin's surface can close in, if that is more.
   double skin_margin(const SkinBox& box, double segment_speed) const;
